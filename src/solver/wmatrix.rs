@@ -85,16 +85,14 @@ impl<T: Copy, const CAP: usize> List<T, CAP> {
     }
 }
 
-/// One multiplier of the elimination: `l_rk = w_rk / u_kk` into `slot`, then its `n`
-/// updates (the next ones of [`Sparse::upd`]) `w_rj −= l_rk · u_kj`.
+/// One row of a triangular solve: the system's row `p` and the slots `a .. b` of its `L`
+/// (forward) or `U` (backward) entries; `r` its elimination position (for `1/u_rr`).
 #[derive(Clone, Copy, Debug)]
-struct Mult {
-    /// Slot of `w_rk` (becomes `l_rk`).
-    slot: u8,
-    /// Elimination position `k` of the pivot row.
-    k: u8,
-    /// Number of updates.
-    n: u8,
+struct SolveRow {
+    p: u8,
+    r: u8,
+    a: u8,
+    b: u8,
 }
 
 /// `J` by its non-zero entries, the symbolic LU of its pattern (the analysis: an elimination
@@ -106,8 +104,11 @@ struct Mult {
 /// (slots `start[r] .. diag[r]`, columns ascending), its pivot (slot `diag[r]`) and its `U`
 /// entries (`diag[r] + 1 .. start[r + 1]`). A numeric factorisation and a solve are loops
 /// over these precomputed slots (the analyse / factorise / solve split of sparse direct
-/// solvers), with no search of the pattern; the operations and their order are those of the
-/// row-by-row elimination, so the factors are the same to the bit.
+/// solvers), with no search of the pattern. The factorisation computes each slot as one
+/// dot product, `w_rj − Σ_k l_rk u_kj` over `k` ascending, accumulated in a register and
+/// stored once (docs/performance.md §2f): for every entry the same subtractions in the same
+/// order as the row-by-row elimination `w_rj −= l_rk u_kj`, so the factors are the same to
+/// the bit.
 #[derive(Clone, Debug)]
 pub struct Sparse<const N: usize> {
     /// Elimination order: the row (and column) eliminated at step `r` is `order[r]`;
@@ -118,11 +119,14 @@ pub struct Sparse<const N: usize> {
     /// system's indices); `analysed` false before the first.
     mask: [u64; N],
     analysed: bool,
-    /// The filled pattern has at most [`MAX_SLOTS`] entries (else [`Sparse::factor`] refuses).
+    /// The filled pattern has fewer than [`MAX_SLOTS`] entries and the elimination at most
+    /// [`MAX_UPDATES`] updates (else [`Sparse::factor`] refuses).
     fits: bool,
-    /// `J`'s non-zero entries (row-major in the system's order) and their slots in `lu`.
-    j_val: List<f64, MAX_SLOTS>,
+    /// `J`'s non-zero entries' slots in `lu` (row-major in the system's order).
     j_slot: List<u8, MAX_SLOTS>,
+    /// `J`'s value in each slot (0 in the slots of the fill) and `I`'s (1 at the pivots).
+    j_w: [f64; MAX_SLOTS],
+    i_w: [f64; MAX_SLOTS],
     /// The smallest and largest `J_ii` and the largest `|J_ij|`, `j ≠ i` (for `max |W|`).
     j_diag_min: f64,
     j_diag_max: f64,
@@ -130,27 +134,26 @@ pub struct Sparse<const N: usize> {
     /// Row starts in `lu` (`start[N]` = the number of slots) and the pivots' slots.
     start: [u8; 65],
     diag: [u8; N],
-    /// Column (elimination position) of each slot.
+    /// Column of each slot: its elimination position and the system's index.
     col: [u8; MAX_SLOTS],
+    col_sys: [u8; MAX_SLOTS],
     /// The numeric factors.
     lu: [f64; MAX_SLOTS],
-    /// The multipliers, row by row; `n_mults[r]` of row `r`.
-    mults: List<Mult, MAX_SLOTS>,
-    n_mults: [u8; N],
-    /// The updates `(target slot, source slot)`: `lu[t] −= l · lu[s]`.
+    /// Each slot's number of terms `l_rk u_kj` (the next ones of `upd`).
+    n_upd: [u8; MAX_SLOTS],
+    /// The terms `(slot of l_rk, slot of u_kj)`, slot by slot.
     upd: List<(u8, u8), MAX_UPDATES>,
     /// `1/u_rr` and the largest `|u_rj|` (pivot included) by elimination position.
     inv_diag: [f64; MAX_SLOTS],
     r_max: [f64; MAX_SLOTS],
-    /// The forward solve's operations `(row, column, slot of l_rk)` (the row and column in
-    /// the system's indices): `z_r −= l_rk z_k`, all of `L` in row order (row `r` is final
+    /// The forward solve's rows with an `L` entry, in elimination order (row `r` is final
     /// before a later row reads it).
-    fwd: List<(u8, u8, u8), MAX_SLOTS>,
-    /// The backward solve's operations `(column j in the system's indices, slot of u_rj)`,
-    /// the rows in reverse
-    /// elimination order, `n_u[r]` of row `r`; each row then scaled by `1/u_rr`.
-    bwd: List<(u8, u8), MAX_SLOTS>,
-    n_u: [u8; N],
+    fwd: List<SolveRow, N>,
+    /// The backward solve's rows with a `U` entry in reverse elimination order, and those
+    /// with none (`x_i = z_i / u_ii`), but the identity's (a row of `J` with no entry:
+    /// `W`'s row is `I`'s, its `x_i = b_i`).
+    bwd: List<SolveRow, N>,
+    scale: List<SolveRow, N>,
     /// The solve's vector (the system's indices; 256 long, so a byte indexes it unchecked).
     z: [f64; MAX_SLOTS],
 }
@@ -164,29 +167,31 @@ impl<const N: usize> Sparse<N> {
     /// Takes `J` (row-major, `jac[i][j] = ∂f_i/∂y_j`) and factors its pattern symbolically.
     /// Needs [`Sparse::supported`].
     pub fn new(jac: &[[f64; N]; N]) -> Self {
+        let row = SolveRow { p: 0, r: 0, a: 0, b: 0 };
         let mut s = Sparse {
             order: [0; N],
             pos: [0; N],
             mask: [0; N],
             analysed: false,
             fits: false,
-            j_val: List::new(0.0),
             j_slot: List::new(0),
+            j_w: [0.0; MAX_SLOTS],
+            i_w: [0.0; MAX_SLOTS],
             j_diag_min: 0.0,
             j_diag_max: 0.0,
             j_off_max: 0.0,
             start: [0; 65],
             diag: [0; N],
             col: [0; MAX_SLOTS],
+            col_sys: [0; MAX_SLOTS],
             lu: [0.0; MAX_SLOTS],
-            mults: List::new(Mult { slot: 0, k: 0, n: 0 }),
-            n_mults: [0; N],
+            n_upd: [0; MAX_SLOTS],
             upd: List::new((0, 0)),
             inv_diag: [0.0; MAX_SLOTS],
             r_max: [0.0; MAX_SLOTS],
-            fwd: List::new((0, 0, 0)),
-            bwd: List::new((0, 0)),
-            n_u: [0; N],
+            fwd: List::new(row),
+            bwd: List::new(row),
+            scale: List::new(row),
             z: [0.0; MAX_SLOTS],
         };
         s.rebuild(jac);
@@ -194,8 +199,7 @@ impl<const N: usize> Sparse<N> {
     }
 
     /// Takes a new `J`: its values, and a new analysis only if its pattern differs from the
-    /// analysed one (the pattern changes rarely along a run). Allocates only when a new
-    /// pattern needs more room than any before.
+    /// analysed one (the pattern changes rarely along a run). Allocates nothing.
     pub fn rebuild(&mut self, jac: &[[f64; N]; N]) {
         let mut mask = [0u64; N];
         for i in 0..N {
@@ -208,16 +212,18 @@ impl<const N: usize> Sparse<N> {
         if !self.analysed || mask != self.mask {
             self.analyse(&mask);
         }
-        self.j_val.clear();
         let (mut d_min, mut d_max, mut off) = (f64::INFINITY, f64::NEG_INFINITY, 0.0_f64);
+        let mut slots = self.j_slot.as_slice().iter();
         for i in 0..N {
             d_min = d_min.min(jac[i][i]);
             d_max = d_max.max(jac[i][i]);
             for j in 0..N {
                 let v = jac[i][j];
                 if v != 0.0 {
-                    // (room for every entry when the pattern fits; else unused)
-                    let _ = self.j_val.push(v);
+                    // (a slot for every entry when the pattern fits; else none, unused)
+                    if let Some(&s) = slots.next() {
+                        self.j_w[usize::from(s)] = v;
+                    }
                     if i != j {
                         off = off.max(v.abs());
                     }
@@ -237,45 +243,63 @@ impl<const N: usize> Sparse<N> {
         for (r, &p) in self.order.iter().enumerate() {
             self.pos[usize::from(p)] = r as u8;
         }
-        let pos = self.pos;
-        let permute = |m: u64| {
-            let (mut m, mut out) = (m, 0u64);
-            while m != 0 {
-                out |= 1 << pos[m.trailing_zeros() as usize];
-                m &= m - 1;
-            }
-            out
-        };
-        // filled rows in elimination positions
-        let mut filled = [0u64; N];
-        let mut upper = [0u64; N];
-        for r in 0..N {
-            let below = (1u64 << r) - 1;
-            let mut row = permute(mask[usize::from(self.order[r])]) | (1 << r);
-            let mut done = 0u64;
-            loop {
-                let pending = row & below & !done;
-                if pending == 0 {
-                    break;
-                }
-                let k = pending.trailing_zeros() as usize;
-                done |= 1 << k;
-                row |= upper[k];
-            }
-            upper[r] = row & !below & !(1u64 << r);
-            filled[r] = row;
-        }
+        let (filled, upper) = fill(mask, &self.pos, &self.order);
         let n_slots: u32 = filled.iter().map(|m| m.count_ones()).sum();
-        self.fits = n_slots as usize <= MAX_SLOTS;
+        self.fits = (n_slots as usize) < MAX_SLOTS;
         self.j_slot.clear();
-        self.mults.clear();
         self.upd.clear();
         self.fwd.clear();
         self.bwd.clear();
+        self.scale.clear();
         if !self.fits {
             return;
         }
-        // slots: row by row, columns ascending (L, pivot, U)
+        let slot = self.place(&filled);
+        self.j_w = [0.0; MAX_SLOTS];
+        self.i_w = [0.0; MAX_SLOTS];
+        for r in 0..N {
+            self.i_w[usize::from(self.diag[r])] = 1.0;
+        }
+        self.solve_rows(mask);
+        // J's entries in the order `rebuild` lists them
+        for i in 0..N {
+            let mut m = mask[i];
+            while m != 0 {
+                let j = m.trailing_zeros() as usize;
+                // (room for every slot: the pattern fits)
+                let _ = self.j_slot.push(slot[usize::from(self.pos[i])][usize::from(self.pos[j])]);
+                m &= m - 1;
+            }
+        }
+        // each slot's terms l_rk u_kj: k ascending over L's columns of row r below the
+        // slot's column j, where row k has u_kj
+        for r in 0..N {
+            let lower = filled[r] & ((1u64 << r) - 1);
+            let mut m = filled[r];
+            while m != 0 {
+                let j = m.trailing_zeros() as usize;
+                let mut km = lower & ((1u64 << j) - 1);
+                let mut n = 0u8;
+                while km != 0 {
+                    let k = km.trailing_zeros() as usize;
+                    if upper[k] & (1 << j) != 0 {
+                        n += 1;
+                        if !self.upd.push((slot[r][k], slot[k][j])) {
+                            self.fits = false;
+                            return;
+                        }
+                    }
+                    km &= km - 1;
+                }
+                self.n_upd[usize::from(slot[r][j])] = n;
+                m &= m - 1;
+            }
+        }
+    }
+
+    /// Slots of the filled pattern (row by row, columns ascending: L, pivot, U) into
+    /// `start`, `diag`, `col`, `col_sys`; returns the slot of each (row, column) position.
+    fn place(&mut self, filled: &[u64; N]) -> [[u8; N]; N] {
         let mut slot = [[0u8; N]; N];
         let mut n = 0usize;
         for r in 0..N {
@@ -288,93 +312,77 @@ impl<const N: usize> Sparse<N> {
                 }
                 slot[r][c] = n as u8;
                 self.col[n] = c as u8;
+                self.col_sys[n] = self.order[c];
                 n += 1;
                 m &= m - 1;
             }
         }
-        // (wraps to 0 at exactly MAX_SLOTS: `slots` reads it so)
         self.start[N] = n as u8;
+        slot
+    }
+
+    /// The solves' row lists: forward the rows with `L` entries, backward all rows but the
+    /// identity's (their `x_i = b_i`: no entry, pivot 1).
+    fn solve_rows(&mut self, mask: &[u64; N]) {
         for r in 0..N {
-            let mut lm = filled[r] & ((1u64 << r) - 1);
-            while lm != 0 {
-                let k = lm.trailing_zeros() as usize;
-                // (room for every slot: the pattern fits)
-                let _ = self.fwd.push((self.order[r], self.order[k], slot[r][k]));
-                lm &= lm - 1;
+            let (a, d) = (self.start[r], self.diag[r]);
+            let p = self.order[r];
+            if a < d {
+                // (room for every row)
+                let _ = self.fwd.push(SolveRow { p, r: r as u8, a, b: d });
             }
         }
         for r in (0..N).rev() {
-            let mut um = upper[r];
-            self.n_u[r] = um.count_ones() as u8;
-            while um != 0 {
-                let j = um.trailing_zeros() as usize;
-                // (room for every slot: the pattern fits)
-                let _ = self.bwd.push((self.order[j], slot[r][j]));
-                um &= um - 1;
-            }
+            let (d, e) = (self.diag[r], self.start[r + 1]);
+            let p = self.order[r];
+            let row = SolveRow { p, r: r as u8, a: d + 1, b: e };
+            // (room for every row)
+            let _ = match (mask[usize::from(p)] != 0, d + 1 < e) {
+                (false, _) => true,
+                (true, false) => self.scale.push(row),
+                (true, true) => self.bwd.push(row),
+            };
         }
-        // J's entries in the order `rebuild` lists them
-        for i in 0..N {
-            let mut m = mask[i];
-            while m != 0 {
-                let j = m.trailing_zeros() as usize;
-                // (room for every slot: the pattern fits)
-                let _ = self.j_slot.push(slot[usize::from(pos[i])][usize::from(pos[j])]);
-                m &= m - 1;
+    }
+
+    /// `w_rj − Σ_k l_rk u_kj` of slot `e`: its `n` terms are `ops[t ..]`, `t` then moves past
+    /// them. (The index is masked to the array: the analysis keeps `t + n` ≤ the list's
+    /// length ≤ [`MAX_UPDATES`], a power of two, so the mask changes nothing and no bounds
+    /// check is needed; one term, the most common count after none, without a loop.)
+    #[inline(always)]
+    fn dot(lu: &[f64; MAX_SLOTS], e: usize, n: u8, ops: &[(u8, u8); MAX_UPDATES], t: &mut usize) -> f64 {
+        let mut s = lu[e];
+        match n {
+            0 => {}
+            1 => {
+                let (l, u) = ops[*t & (MAX_UPDATES - 1)];
+                s -= lu[usize::from(l)] * lu[usize::from(u)];
             }
-        }
-        // multipliers and their updates, in the order of the row-by-row elimination
-        for r in 0..N {
-            let mut lm = filled[r] & ((1u64 << r) - 1);
-            self.n_mults[r] = lm.count_ones() as u8;
-            while lm != 0 {
-                let k = lm.trailing_zeros() as usize;
-                let mut um = upper[k];
-                // (room for every slot: the pattern fits)
-                let _ = self.mults.push(Mult { slot: slot[r][k], k: k as u8, n: um.count_ones() as u8 });
-                while um != 0 {
-                    let j = um.trailing_zeros() as usize;
-                    if !self.upd.push((slot[r][j], slot[k][j])) {
-                        self.fits = false;
-                        return;
-                    }
-                    um &= um - 1;
+            _ => {
+                for i in *t..*t + usize::from(n) {
+                    let (l, u) = ops[i & (MAX_UPDATES - 1)];
+                    s -= lu[usize::from(l)] * lu[usize::from(u)];
                 }
-                lm &= lm - 1;
             }
         }
-    }
-
-    /// Number of slots of the filled pattern.
-    fn slots(&self) -> usize {
-        match usize::from(self.start[N]) {
-            0 if self.fits => MAX_SLOTS,
-            n => n,
-        }
-    }
-
-    /// `U`'s slots of row `r` (after the pivot).
-    fn u_slots(&self, r: usize) -> core::ops::Range<usize> {
-        let end = if r + 1 < N { usize::from(self.start[r + 1]) } else { self.slots() };
-        usize::from(self.diag[r]) + 1..end
+        *t += usize::from(n);
+        s
     }
 
     /// Factors `I − c·J` in the elimination order; `false` if the growth bound exceeds
     /// [`MAX_GROWTH`], a pivot is zero or not finite (the factors are then not usable) or
-    /// the filled pattern exceeds [`MAX_SLOTS`].
+    /// the filled pattern does not fit ([`MAX_SLOTS`], [`MAX_UPDATES`]).
     #[inline(never)] // (a function of its own in profiles)
     pub fn factor(&mut self, c: f64) -> bool {
         if !self.fits {
             return false;
         }
-        // W's entries into their slots (each slot gets at most one entry of J)
-        let n_slots = self.slots();
-        self.lu[..n_slots].fill(0.0);
-        for &d in &self.diag {
-            self.lu[usize::from(d)] = 1.0;
-        }
-        for (&s, &v) in self.j_slot.as_slice().iter().zip(self.j_val.as_slice()) {
-            self.lu[usize::from(s)] -= c * v;
+        let Sparse { lu, i_w, j_w, start, diag, col, n_upd, upd, inv_diag, r_max, .. } = self;
+        // W's entries into their slots: `1 − c·J_ii`, `0 − c·J_ij`, 0 in the fill (the
+        // operations of `I`'s entries, then `−= c·J_ij`, as before)
+        let n_slots = usize::from(start[N]);
+        for ((w, &i), &j) in lu[..n_slots].iter_mut().zip(&i_w[..n_slots]).zip(&j_w[..n_slots]) {
+            *w = i - c * j;
         }
         // max |W| = max over rows of |1 − c·J_ii| and |c|·max |J_ij|: the former, |·| of a
         // function monotone in J_ii (so also after rounding), is largest at the smallest or
@@ -385,32 +393,32 @@ impl<const N: usize> Sparse<N> {
             .max(c.abs() * self.j_off_max);
         // lu_max: the bound of max |L||U| (row r: r_max[r] + Σ_k |l_rk| r_max[k])
         let mut lu_max = 0.0_f64;
-        let mut mults = self.mults.as_slice().iter();
-        let mut upd = self.upd.as_slice().iter();
+        let (ops, mut t) = (&upd.items, 0usize);
         for r in 0..N {
+            let (a, d, b) = (usize::from(start[r]), usize::from(diag[r]), usize::from(start[r + 1]));
             let mut bound = 0.0;
-            for &Mult { slot, k, n } in mults.by_ref().take(usize::from(self.n_mults[r])) {
-                let (slot, k) = (usize::from(slot), usize::from(k));
-                let m = self.lu[slot] * self.inv_diag[k];
-                bound += m.abs() * self.r_max[k];
-                self.lu[slot] = m;
-                for &(t, s) in upd.by_ref().take(usize::from(n)) {
-                    self.lu[usize::from(t)] -= m * self.lu[usize::from(s)];
-                }
+            for e in a..d {
+                let k = usize::from(col[e]);
+                let m = Self::dot(lu, e, n_upd[e], ops, &mut t) * inv_diag[k];
+                bound += m.abs() * r_max[k];
+                lu[e] = m;
             }
-            let d = self.lu[usize::from(self.diag[r])];
-            if d == 0.0 || !d.is_finite() {
+            let p = Self::dot(lu, d, n_upd[d], ops, &mut t);
+            lu[d] = p;
+            if p == 0.0 || !p.is_finite() {
                 return false;
             }
-            self.inv_diag[r] = 1.0 / d;
+            inv_diag[r] = 1.0 / p;
             // (`>` skips a NaN as `f64::max` does; `rm`, `lu_max` start finite)
-            let mut rm = d.abs();
-            for v in &self.lu[self.u_slots(r)] {
+            let mut rm = p.abs();
+            for e in d + 1..b {
+                let v = Self::dot(lu, e, n_upd[e], ops, &mut t);
+                lu[e] = v;
                 if v.abs() > rm {
                     rm = v.abs();
                 }
             }
-            self.r_max[r] = rm;
+            r_max[r] = rm;
             if bound + rm > lu_max {
                 lu_max = bound + rm;
             }
@@ -424,7 +432,7 @@ impl<const N: usize> Sparse<N> {
     #[inline(never)] // (a function of its own in profiles)
     pub fn solve(&mut self, x: &mut [f64; N]) {
         // (in the system's indices: the lists name rows and columns so)
-        let Sparse { z, lu, fwd, bwd, n_u, inv_diag, order, .. } = self;
+        let Sparse { z, lu, fwd, bwd, scale, inv_diag, col_sys, .. } = self;
         // (element by element in 4-wide chunks: a 200-byte `copy_from_slice` became a call
         // of memcpy, dearer than the copy)
         for (zc, xc) in z[..N].chunks_mut(4).zip(x.chunks(4)) {
@@ -432,17 +440,18 @@ impl<const N: usize> Sparse<N> {
                 *zi = xi;
             }
         }
-        for &(p, q, e) in fwd.as_slice() {
-            z[usize::from(p)] -= lu[usize::from(e)] * z[usize::from(q)];
+        // each row's sum in a register, stored once (the same subtractions in the same order)
+        for &SolveRow { p, a, b, .. } in fwd.as_slice() {
+            let p = usize::from(p);
+            z[p] = row_dot(z[p], lu, col_sys, z, a, b);
         }
-        let mut ops = bwd.as_slice().iter();
-        for r in (0..N).rev() {
-            let p = usize::from(order[r]);
-            let mut s = z[p];
-            for &(q, e) in ops.by_ref().take(usize::from(n_u[r])) {
-                s -= lu[usize::from(e)] * z[usize::from(q)];
-            }
-            z[p] = s * inv_diag[r];
+        // the rows with no U entry first (they read no other row), then the others backward
+        for &SolveRow { p, r, .. } in scale.as_slice() {
+            z[usize::from(p)] *= inv_diag[usize::from(r)];
+        }
+        for &SolveRow { p, r, a, b } in bwd.as_slice() {
+            let p = usize::from(p);
+            z[p] = row_dot(z[p], lu, col_sys, z, a, b) * inv_diag[usize::from(r)];
         }
         for (xc, zc) in x.chunks_mut(4).zip(z[..N].chunks(4)) {
             for (xi, &zi) in xc.iter_mut().zip(zc) {
@@ -452,14 +461,14 @@ impl<const N: usize> Sparse<N> {
     }
 
     /// Number of stored entries: `J`'s non-zeros, `L`'s and `U`'s off-diagonal ones (`L`
-    /// and `U` 0 when the filled pattern exceeds [`MAX_SLOTS`]).
+    /// and `U` 0 when the filled pattern does not fit).
     pub fn counts(&self) -> (usize, usize, usize) {
         let n_j = self.mask.iter().map(|m| m.count_ones() as usize).sum();
         if !self.fits {
             return (n_j, 0, 0);
         }
         let n_l: usize = (0..N).map(|r| usize::from(self.diag[r] - self.start[r])).sum();
-        (n_j, n_l, self.slots() - N - n_l)
+        (n_j, n_l, usize::from(self.start[N]) - N - n_l)
     }
 
     /// `L`'s columns of the system's row `p` (system indices, in elimination order).
@@ -469,6 +478,63 @@ impl<const N: usize> Sparse<N> {
         let (a, b) = (usize::from(self.start[r]), usize::from(self.diag[r]));
         self.col[a..b].iter().map(|&k| self.order[usize::from(k)]).collect()
     }
+}
+
+/// `s − Σ lu[e] · z[col[e]]` over the slots `a .. b`, `e` ascending (one to three terms
+/// without a loop: most rows have so few, and a loop's set-up costs more than they do).
+#[inline(always)]
+fn row_dot(s: f64, lu: &[f64; MAX_SLOTS], col: &[u8; MAX_SLOTS], z: &[f64; MAX_SLOTS], a: u8, b: u8) -> f64 {
+    let a = usize::from(a);
+    // (masked to the arrays: `b` ≤ 255 keeps every `e` below it, so the mask changes nothing
+    // and no bounds check is needed)
+    let term = |e: usize| {
+        let e = e & (MAX_SLOTS - 1);
+        lu[e] * z[usize::from(col[e])]
+    };
+    match b.wrapping_sub(a as u8) {
+        1 => s - term(a),
+        2 => s - term(a) - term(a + 1),
+        3 => s - term(a) - term(a + 1) - term(a + 2),
+        _ => {
+            let mut s = s;
+            for e in a..usize::from(b) {
+                s -= term(e);
+            }
+            s
+        }
+    }
+}
+
+/// The filled pattern of `mask` in elimination positions (`pos`, `order`): each row's
+/// entries (`filled`) and its `U` entries (`upper`).
+fn fill<const N: usize>(mask: &[u64; N], pos: &[u8; N], order: &[u8; N]) -> ([u64; N], [u64; N]) {
+    let permute = |m: u64| {
+        let (mut m, mut out) = (m, 0u64);
+        while m != 0 {
+            out |= 1 << pos[m.trailing_zeros() as usize];
+            m &= m - 1;
+        }
+        out
+    };
+    let mut filled = [0u64; N];
+    let mut upper = [0u64; N];
+    for r in 0..N {
+        let below = (1u64 << r) - 1;
+        let mut row = permute(mask[usize::from(order[r])]) | (1 << r);
+        let mut done = 0u64;
+        loop {
+            let pending = row & below & !done;
+            if pending == 0 {
+                break;
+            }
+            let k = pending.trailing_zeros() as usize;
+            done |= 1 << k;
+            row |= upper[k];
+        }
+        upper[r] = row & !below & !(1u64 << r);
+        filled[r] = row;
+    }
+    (filled, upper)
 }
 
 /// Minimum-degree order of the pattern `mask` (row `i`'s columns as bits) made symmetric:
