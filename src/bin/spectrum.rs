@@ -63,7 +63,7 @@ fn print_pattern(t: f64, jac: &[[f64; N_STATES]; N_STATES]) {
     }
     let (_, groups) = column_groups(&rows);
     println!(
-        "t = {t:.1} s: {nj} non-zero entries of J; sparse LU of I − hγJ (minimum-degree order): {nl} in L, {nu} in U \
+        "t = {t:.1} s: {nj} non-zero entries of J; sparse LU of I − hγJ (Markowitz order): {nl} in L, {nu} in U \
          off the diagonal; {groups} column groups"
     );
     for (i, row) in jac.iter().enumerate() {

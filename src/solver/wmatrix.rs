@@ -6,15 +6,15 @@
 //! factorisation of `I − c·J` and its triangular solves do several times the work they
 //! need. [`Sparse`] keeps `J`'s exactly non-zero entries (`W` is `I − c·J` to rounding,
 //! nothing is dropped) and an analysis of their pattern — an elimination order, the filled
-//! pattern in it and the flat lists of the numeric operations (the multipliers, the (row,
-//! pivot row, column) updates of the elimination, the solves' row operations), redone only
-//! when a new Jacobian's pattern differs — and, for each `c`, the numeric factors (Doolittle,
-//! row by row: `L` unit lower, `U` upper, reciprocals of the pivots), computed by loops over
-//! those lists (docs/performance.md §2b).
-//! The order is the minimum-degree order of the symmetrised pattern (Tinney–Walker scheme 2,
-//! as in Duff–Erisman–Reid, "Direct Methods for Sparse Matrices", §7.5; ties to the lower
-//! index): on the maneuver's Jacobian it leaves 101 off-diagonal entries in `L` and `U`
-//! where the state order leaves 129, and 132 updates in the elimination against 288.
+//! pattern in it and the flat lists of the numeric operations (each slot's terms `l_rk u_kj`,
+//! the solves' rows), redone only when a new Jacobian's pattern differs — and, for each `c`,
+//! the numeric factors (Doolittle, row by row: `L` unit lower, `U` upper, reciprocals of the
+//! pivots), computed by loops over those lists (docs/performance.md §2b, §2f).
+//! The order is the Markowitz order on the diagonal ([`markowitz`]; Duff–Erisman–Reid,
+//! "Direct Methods for Sparse Matrices", §7.2; ties to the lower index): on the maneuver's
+//! Jacobian at t = 194.7 s it leaves 91 off-diagonal entries in `L` and `U` and needs 68
+//! updates, where the symmetrised minimum-degree order leaves 101 and 132 and the state
+//! order 129 and 288.
 //!
 //! **Pivoting.** Elimination in a fixed order is backward stable as long as the factors do
 //! not grow: the solution computed with the factors `L`, `U` solves `(W + ΔW) x = b` with
@@ -42,9 +42,10 @@
 /// fixed-order elimination accepts.
 pub const MAX_GROWTH: f64 = 1e6;
 
-/// Slots of the filled pattern the flat factors hold at most (`L`, `U` and the pivots): a
-/// slot and a column index are one byte, so the hot loops index fixed arrays of 256 with no
-/// bounds check. A pattern that fills beyond it is left to the dense factorisation.
+/// Length of the flat factors' arrays: a slot and a column index are one byte, so the hot
+/// loops index fixed arrays of 256 with no bounds check. The filled pattern (`L`, `U` and
+/// the pivots) may take `MAX_SLOTS − 1` = 255 slots (a row's end is then still a byte); a
+/// pattern that fills beyond is left to the dense factorisation.
 pub const MAX_SLOTS: usize = 256;
 
 /// Updates of the elimination the flat list holds at most (a pattern needing more is left to
@@ -233,13 +234,13 @@ impl<const N: usize> Sparse<N> {
         (self.j_diag_min, self.j_diag_max, self.j_off_max) = (d_min, d_max, off);
     }
 
-    /// The analysis of the pattern `mask`: the minimum-degree order, the fill (a row takes
+    /// The analysis of the pattern `mask`: the Markowitz order, the fill (a row takes
     /// the upper pattern of every earlier-eliminated row it has an entry in, including
     /// entries filled in by an earlier such row), the slots and the operation lists.
     fn analyse(&mut self, mask: &[u64; N]) {
         self.mask = *mask;
         self.analysed = true;
-        self.order = min_degree(mask);
+        self.order = markowitz(mask);
         for (r, &p) in self.order.iter().enumerate() {
             self.pos[usize::from(p)] = r as u8;
         }
@@ -537,9 +538,63 @@ fn fill<const N: usize>(mask: &[u64; N], pos: &[u8; N], order: &[u8; N]) -> ([u6
     (filled, upper)
 }
 
+/// Markowitz order of the pattern `mask` (row `i`'s columns as bits) with the pivots on the
+/// diagonal: repeatedly eliminates the remaining node `v` with the smallest product
+/// `(r_v − 1)(c_v − 1)` of its remaining row and column counts (the lowest index on ties)
+/// and adds the fill its elimination makes, `(i, j)` for each remaining `i` with an entry
+/// in column `v` and `j` in row `v` (Duff–Erisman–Reid, "Direct Methods for Sparse
+/// Matrices", §7.2, on the unsymmetric pattern: on the maneuver's Jacobian 91 entries of `L`
+/// and `U` off the diagonal and 68 updates where the symmetrised minimum-degree order,
+/// [`min_degree`], gives 101 and 132).
+fn markowitz<const N: usize>(mask: &[u64; N]) -> [u8; N] {
+    let mut row = [0u64; N];
+    let mut colm = [0u64; N];
+    for i in 0..N {
+        row[i] = mask[i] & !(1u64 << i);
+        let mut m = row[i];
+        while m != 0 {
+            colm[m.trailing_zeros() as usize] |= 1 << i;
+            m &= m - 1;
+        }
+    }
+    let mut order = [0u8; N];
+    let mut left: u64 = if N == 64 { u64::MAX } else { (1u64 << N) - 1 };
+    for slot in order.iter_mut() {
+        let mut best = (u32::MAX, 0usize);
+        let mut m = left;
+        while m != 0 {
+            let v = m.trailing_zeros() as usize;
+            let cost = (row[v] & left).count_ones() * (colm[v] & left).count_ones();
+            if cost < best.0 {
+                best = (cost, v);
+            }
+            m &= m - 1;
+        }
+        let v = best.1;
+        left &= !(1u64 << v);
+        let (r, c) = (row[v] & left, colm[v] & left);
+        let mut ci = c;
+        while ci != 0 {
+            let i = ci.trailing_zeros() as usize;
+            row[i] |= r & !(1u64 << i);
+            ci &= ci - 1;
+        }
+        let mut rj = r;
+        while rj != 0 {
+            let j = rj.trailing_zeros() as usize;
+            colm[j] |= c & !(1u64 << j);
+            rj &= rj - 1;
+        }
+        *slot = v as u8;
+    }
+    order
+}
+
 /// Minimum-degree order of the pattern `mask` (row `i`'s columns as bits) made symmetric:
 /// repeatedly eliminates the remaining node with the fewest remaining neighbours (the lowest
 /// index on ties) and joins its neighbours into a clique (the fill its elimination makes).
+/// The order before docs/performance.md §2f, kept to compare [`markowitz`] with.
+#[cfg(test)]
 fn min_degree<const N: usize>(mask: &[u64; N]) -> [u8; N] {
     let mut adj = [0u64; N];
     for i in 0..N {

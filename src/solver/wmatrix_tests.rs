@@ -5,7 +5,7 @@
 use super::*;
 use nalgebra::SMatrix;
 
-/// A 6 × 6 Jacobian whose pattern is a tree (no fill in minimum-degree order, fill in
+/// A 6 × 6 Jacobian whose pattern is a tree (no fill in Markowitz order, fill in
 /// the natural one: (5, 0)·(0, 4) would fill (5, 4)).
 fn jac_tree() -> [[f64; 6]; 6] {
     let mut j = [[0.0; 6]; 6];
@@ -52,13 +52,14 @@ fn solves_like_the_dense_factorisation() {
 }
 
 #[test]
-fn minimum_degree_order_and_fill() {
-    // tree: leaves first (3, then 2, 1, 4, 0, 5), no fill: L {(0,4), (5,0)}, U {(2,1),
+fn markowitz_order_and_fill() {
+    // tree: a node with no remaining row or no remaining column entry first (3, then 2, 1,
+    // 4, 0, 5), no fill: L {(0,4), (5,0)}, U {(2,1),
     // (1,5), (3,2)} in elimination positions
     let s = Sparse::new(&jac_tree());
     assert_eq!(s.order, [3, 2, 1, 4, 0, 5]);
     assert_eq!(s.counts(), (11, 2, 3));
-    // cycle: all degrees 2, natural order; row 3 fills at columns 1 and 2
+    // cycle: all costs 1 · 1, natural order; row 3 fills at columns 1 and 2
     let s = Sparse::new(&jac_cycle());
     assert_eq!(s.order, [0, 1, 2, 3]);
     assert_eq!(s.counts(), (8, 3, 3));
@@ -267,8 +268,9 @@ fn the_plants_pattern_solves_like_the_dense_lu_and_in_the_same_order() {
     let p = plant_pattern();
     let jac = jac_on(&p, &mut rng);
     let mut s = Sparse::new(&jac);
-    // `spectrum --pattern` at this time: 57 entries in L, 44 in U off the diagonal
-    assert_eq!(s.counts(), (106, 57, 44));
+    // Markowitz order: 52 entries in L, 39 in U off the diagonal, 68 updates
+    assert_eq!(s.counts(), (106, 52, 39));
+    assert_eq!(s.upd.len, 68);
     for c in [0.005, 0.1, 1.0, 10.0] {
         check_both(&mut s, &jac, c, &mut rng);
     }
@@ -304,4 +306,33 @@ fn what_does_not_fit_or_is_not_finite_is_refused() {
     let mut jac = jac_on(&plant_pattern(), &mut rng);
     jac[6][6] = 2.0;
     assert!(!Sparse::new(&jac).factor(0.5));
+}
+
+/// Entries of `L`, of `U` (off the diagonal) and updates of the elimination in `order`.
+fn fill_counts<const N: usize>(mask: &[u64; N], order: [u8; N]) -> (u32, u32, u32) {
+    let mut pos = [0u8; N];
+    for (r, &p) in order.iter().enumerate() {
+        pos[usize::from(p)] = r as u8;
+    }
+    let (filled, upper) = fill(mask, &pos, &order);
+    let (mut n_l, mut n_u, mut n_upd) = (0, 0, 0);
+    for r in 0..N {
+        let mut lower = filled[r] & ((1u64 << r) - 1);
+        n_l += lower.count_ones();
+        n_u += upper[r].count_ones();
+        while lower != 0 {
+            n_upd += upper[lower.trailing_zeros() as usize].count_ones();
+            lower &= lower - 1;
+        }
+    }
+    (n_l, n_u, n_upd)
+}
+
+#[test]
+fn markowitz_fills_less_than_minimum_degree_on_the_plants_pattern() {
+    let p = plant_pattern();
+    let mask: [u64; 25] = core::array::from_fn(|i| (0..25).filter(|&j| p[i][j]).fold(0, |m, j| m | 1 << j));
+    assert_eq!(fill_counts(&mask, core::array::from_fn(|i| i as u8)), (71, 58, 288), "natural order");
+    assert_eq!(fill_counts(&mask, min_degree(&mask)), (57, 44, 132), "minimum degree");
+    assert_eq!(fill_counts(&mask, markowitz(&mask)), (52, 39, 68), "Markowitz");
 }
