@@ -547,47 +547,27 @@ fn fill<const N: usize>(mask: &[u64; N], pos: &[u8; N], order: &[u8; N]) -> ([u6
 /// and `U` off the diagonal and 68 updates where the symmetrised minimum-degree order,
 /// [`min_degree`], gives 101 and 132).
 fn markowitz<const N: usize>(mask: &[u64; N]) -> [u8; N] {
-    let mut row = [0u64; N];
-    let mut colm = [0u64; N];
+    // (row i's and column j's off-diagonal entries as bits)
+    let mut rc = ([0u64; N], [0u64; N]);
     for i in 0..N {
-        row[i] = mask[i] & !(1u64 << i);
-        let mut m = row[i];
-        while m != 0 {
-            colm[m.trailing_zeros() as usize] |= 1 << i;
-            m &= m - 1;
+        rc.0[i] = mask[i] & !(1u64 << i);
+        for j in bits(rc.0[i]) {
+            rc.1[j] |= 1 << i;
         }
     }
-    let mut order = [0u8; N];
-    let mut left: u64 = if N == 64 { u64::MAX } else { (1u64 << N) - 1 };
-    for slot in order.iter_mut() {
-        let mut best = (u32::MAX, 0usize);
-        let mut m = left;
-        while m != 0 {
-            let v = m.trailing_zeros() as usize;
-            let cost = (row[v] & left).count_ones() * (colm[v] & left).count_ones();
-            if cost < best.0 {
-                best = (cost, v);
+    greedy_order(
+        &mut rc,
+        |(row, col), v, left| (row[v] & left).count_ones() * (col[v] & left).count_ones(),
+        |(row, col), v, left| {
+            let (r, c) = (row[v] & left, col[v] & left);
+            for i in bits(c) {
+                row[i] |= r & !(1u64 << i);
             }
-            m &= m - 1;
-        }
-        let v = best.1;
-        left &= !(1u64 << v);
-        let (r, c) = (row[v] & left, colm[v] & left);
-        let mut ci = c;
-        while ci != 0 {
-            let i = ci.trailing_zeros() as usize;
-            row[i] |= r & !(1u64 << i);
-            ci &= ci - 1;
-        }
-        let mut rj = r;
-        while rj != 0 {
-            let j = rj.trailing_zeros() as usize;
-            colm[j] |= c & !(1u64 << j);
-            rj &= rj - 1;
-        }
-        *slot = v as u8;
-    }
-    order
+            for j in bits(r) {
+                col[j] |= c & !(1u64 << j);
+            }
+        },
+    )
 }
 
 /// Minimum-degree order of the pattern `mask` (row `i`'s columns as bits) made symmetric:
@@ -598,38 +578,58 @@ fn markowitz<const N: usize>(mask: &[u64; N]) -> [u8; N] {
 fn min_degree<const N: usize>(mask: &[u64; N]) -> [u8; N] {
     let mut adj = [0u64; N];
     for i in 0..N {
-        let mut m = mask[i] & !(1u64 << i);
+        let m = mask[i] & !(1u64 << i);
         adj[i] |= m;
-        while m != 0 {
-            adj[m.trailing_zeros() as usize] |= 1 << i;
-            m &= m - 1;
+        for j in bits(m) {
+            adj[j] |= 1 << i;
         }
     }
+    greedy_order(
+        &mut adj,
+        |adj, v, left| (adj[v] & left).count_ones(),
+        |adj, v, left| {
+            let clique = adj[v] & left;
+            for a in bits(clique) {
+                adj[a] |= clique & !(1u64 << a);
+            }
+        },
+    )
+}
+
+/// A greedy elimination order: repeatedly the remaining node of the least `cost(state, v,
+/// remaining)` (the lowest index on ties), then `eliminate(state, v, remaining after v)`.
+fn greedy_order<S, const N: usize>(
+    state: &mut S,
+    cost: fn(&S, usize, u64) -> u32,
+    eliminate: fn(&mut S, usize, u64),
+) -> [u8; N] {
     let mut order = [0u8; N];
     let mut left: u64 = if N == 64 { u64::MAX } else { (1u64 << N) - 1 };
     for slot in order.iter_mut() {
         let mut best = (u32::MAX, 0usize);
-        let mut m = left;
-        while m != 0 {
-            let v = m.trailing_zeros() as usize;
-            let degree = (adj[v] & left).count_ones();
-            if degree < best.0 {
-                best = (degree, v);
+        for v in bits(left) {
+            let c = cost(state, v, left);
+            if c < best.0 {
+                best = (c, v);
             }
-            m &= m - 1;
         }
         let v = best.1;
         left &= !(1u64 << v);
-        let mut nb = adj[v] & left;
-        let clique = nb;
-        while nb != 0 {
-            let a = nb.trailing_zeros() as usize;
-            adj[a] |= clique & !(1u64 << a);
-            nb &= nb - 1;
-        }
+        eliminate(state, v, left);
         *slot = v as u8;
     }
     order
+}
+
+/// The indices of `m`'s set bits, ascending.
+fn bits(mut m: u64) -> impl Iterator<Item = usize> {
+    core::iter::from_fn(move || {
+        (m != 0).then(|| {
+            let i = m.trailing_zeros() as usize;
+            m &= m - 1;
+            i
+        })
+    })
 }
 
 #[cfg(test)]
