@@ -29,6 +29,18 @@ pub fn finite_or_zero(x: f64) -> f64 {
     }
 }
 
+/// `x.rem_euclid(m)` for a modulus `m > 0`, bit for bit, without the `fmod` call (≈ 70
+/// instructions) when `|x| < m`: there `x % m` is `x` exactly (fmod is exact and the
+/// quotient truncates to 0), so only the sign fix-up `r + m` of `f64::rem_euclid` remains.
+pub fn rem_euclid(x: f64, m: f64) -> f64 {
+    let r = if x.abs() < m { x } else { x % m };
+    if r < 0.0 {
+        r + m
+    } else {
+        r
+    }
+}
+
 /// Checks that a parameter (by its name) is finite and > 0.
 pub fn positive(name: &'static str, v: f64) -> Result<(), ModelError> {
     if v > 0.0 && v.is_finite() {
@@ -64,5 +76,21 @@ mod tests {
         assert_eq!(positive("x.a", 1.0), Ok(()));
         assert_eq!(positive("x.a", 0.0).unwrap_err().to_string(), "parameter x.a = 0: must be finite and > 0");
         assert!(positive("x.a", f64::NAN).is_err() && positive("x.a", f64::INFINITY).is_err());
+    }
+
+    /// `rem_euclid` has the bits of `f64::rem_euclid` on both sides of its shortcut: the
+    /// signed zeros, values next to ±m, multiples of m, huge, tiny and non-finite inputs, and a
+    /// sweep of [−20, 20).
+    #[test]
+    fn rem_euclid_has_the_bits_of_std() {
+        let m = 2.0 * std::f64::consts::PI;
+        let below = f64::from_bits(m.to_bits() - 1);
+        let mut xs = vec![0.0, -0.0, m, -m, below, -below, 2.0 * m, -3.0 * m, 1e300, -1e300, 5e-324, -5e-324];
+        xs.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE, -f64::MIN_POSITIVE]);
+        xs.extend((0..40_000).map(|i| -20.0 + i as f64 * 1e-3 + 1e-9));
+        for &x in &xs {
+            let (a, b) = (rem_euclid(x, m), x.rem_euclid(m));
+            assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "x = {x:e}: {a:e} vs {b:e}");
+        }
     }
 }

@@ -285,9 +285,10 @@ pub struct UnitCircuit {
 }
 
 impl UnitCircuit {
-    /// A placeholder (all zero) for a motor not evaluated: no circuit is solved for it.
+    /// A placeholder (all zero, the direction too) for a motor not evaluated: no circuit is
+    /// solved for it. All bits zero, so an array of them is written by a few zeroing stores.
     pub const ZERO: UnitCircuit = UnitCircuit {
-        sgn: 1.0,
+        sgn: 0.0,
         c: Circuit { beta: 0.0, y: C64::ZERO, i: C64::ZERO, i_r: C64::ZERO, flux: 0.0, torque: 0.0 },
     };
 }

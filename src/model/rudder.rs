@@ -56,7 +56,7 @@
 //! ±angle_max, the pod error is taken the short way round (wrapped to (−π, π]).
 
 use super::inflow::Inflow;
-use super::math::finite_or_zero;
+use super::math::{self, finite_or_zero};
 use crate::model::hull::{Forces, Particulars, FORCE_BASE_N};
 use super::error::ModelError;
 use crate::units::Bases;
@@ -376,7 +376,7 @@ pub fn azimuth_rate(p: &PodParams, bases: &Bases, az: f64, az_set: f64) -> f64 {
     if !(az.is_finite() && az_set.is_finite()) {
         return 0.0;
     }
-    let mut e = (az_set - az).rem_euclid(2.0 * PI);
+    let mut e = math::rem_euclid(az_set - az, 2.0 * PI);
     if e > PI {
         e -= 2.0 * PI;
     }

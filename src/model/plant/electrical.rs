@@ -77,8 +77,8 @@ impl Plant {
             prop_y: [C64::ZERO; N_PROP],
             thr_y: [C64::ZERO; N_THR],
             // placeholders, each overwritten by `loads` (an absent thruster's is never read)
-            prop_c: std::array::from_fn(|_| motor::UnitCircuit::ZERO),
-            thr_c: std::array::from_fn(|_| motor::UnitCircuit::ZERO),
+            prop_c: [motor::UnitCircuit::ZERO; N_PROP],
+            thr_c: [motor::UnitCircuit::ZERO; N_THR],
             alpha_set,
         };
         self.loads(y, &mut n);
