@@ -98,6 +98,9 @@ pub struct RatedPoint {
     /// Air-gap flux |E_m|/α at the rated point (per unit of the impedance base): the base
     /// of [`MotorPoint::flux_pu`].
     pub flux: f64,
+    /// `1/i_circuit`, computed once: the admittances are `y · (1/i_circuit)` (the product
+    /// the circuit's admittance was always scaled by, so the same bits).
+    pub inv_i_circuit: f64,
 }
 
 impl MotorParams {
@@ -149,7 +152,7 @@ impl MotorParams {
         let m_circuit = c.torque;
         let i_circuit = c.i.norm();
         let k_w = self.p_rated_w / (m_circuit * (1.0 - self.s_r));
-        RatedPoint { m_circuit, i_circuit, k_w, s_base_va: k_w * i_circuit, flux: c.flux }
+        RatedPoint { m_circuit, i_circuit, k_w, s_base_va: k_w * i_circuit, flux: c.flux, inv_i_circuit: 1.0 / i_circuit }
     }
 
     /// Rated current (A) = s_base_va / (√3 U_r).
@@ -271,7 +274,7 @@ fn point_of(p: &MotorParams, rated: &RatedPoint, sgn: f64, c: &Circuit, u: f64, 
         q_in_var: k * q_in_c,
         p_shaft_w: torque_pu * omega * p.p_rated_w,
         losses_w: k * losses_c,
-        y_in: c.y.scale(1.0 / rated.i_circuit),
+        y_in: c.y.scale(rated.inv_i_circuit),
     }
 }
 
@@ -307,7 +310,7 @@ pub fn unit_circuit(p: &MotorParams, alpha: f64, omega: f64) -> UnitCircuit {
 impl UnitCircuit {
     /// The input admittance, per unit on [`RatedPoint::s_base_va`] (as [`motor_admittance_rated`]).
     pub fn admittance(&self, rated: &RatedPoint) -> C64 {
-        self.c.y.scale(1.0 / rated.i_circuit)
+        self.c.y.scale(rated.inv_i_circuit)
     }
 }
 
@@ -336,7 +339,7 @@ pub fn motor_admittance(p: &MotorParams, alpha: f64, omega: f64) -> C64 {
 /// [`motor_admittance`] with the rated point computed once by the caller.
 pub fn motor_admittance_rated(p: &MotorParams, rated: &RatedPoint, alpha: f64, omega: f64) -> C64 {
     let c = if alpha < 0.0 { circuit(p, -alpha, 1.0, -omega) } else { circuit(p, alpha, 1.0, omega) };
-    c.y.scale(1.0 / rated.i_circuit)
+    c.y.scale(rated.inv_i_circuit)
 }
 
 /// (P27) criterion of dynamic similarity `N_M = M_M0 L / (J_M ω_M0 v0)`
@@ -349,7 +352,13 @@ pub fn n_m(p: &MotorParams, bases: &Bases) -> f64 {
 /// torque `m_motor` and the load (propeller) torque `m_load` per unit of rated motor torque,
 /// `omega` per unit of rated speed, `k_f` = [`MotorParams::friction_pu`].
 pub fn shaft_derivative(p: &MotorParams, bases: &Bases, m_motor: f64, m_load: f64, omega: f64) -> f64 {
-    n_m(p, bases) * (m_motor - m_load - p.friction_pu * omega)
+    shaft_rate(n_m(p, bases), p, m_motor, m_load, omega)
+}
+
+/// [`shaft_derivative`] with the criterion `n_m` = [`n_m`]`(p, bases)` computed once by the
+/// caller (the plant keeps it with its derived quantities; the same value, so the same bits).
+pub fn shaft_rate(n_m: f64, p: &MotorParams, m_motor: f64, m_load: f64, omega: f64) -> f64 {
+    n_m * (m_motor - m_load - p.friction_pu * omega)
 }
 
 pub use super::converter::*;

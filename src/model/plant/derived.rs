@@ -21,6 +21,10 @@ pub(super) struct Derived {
     pub(super) thr_rated: [motor::RatedPoint; N_THR],
     /// Rated point of a propulsion motor (its `s_base_va` is the base of its admittance).
     pub(super) prop_rated: motor::RatedPoint,
+    /// (P27) criterion N_M of a propulsion motor and of each thruster motor (1), for
+    /// `motor::shaft_rate` (computed once instead of in every evaluation).
+    pub(super) prop_n_m: f64,
+    pub(super) thr_n_m: [f64; N_THR],
     /// Hotel load admittance per unit of one set's kVA at rated voltage.
     pub(super) y_hotel: C64,
     /// Rated power of one set P_r (W): the engine's rated power (`protection.rs`).
@@ -104,6 +108,8 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         thr_present,
         thr_rated,
         prop_rated: params.prop_motor.rated(),
+        prop_n_m: motor::n_m(&params.prop_motor, &bases),
+        thr_n_m: thr_motor.map(|m| motor::n_m(&m, &bases)),
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,

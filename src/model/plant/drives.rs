@@ -41,7 +41,7 @@ impl Plant {
             };
             ev.dy[ALPHA + j] = motor::alpha_rate_pms(&p.conv, b, alpha, n.alpha_set[j], mp.i_pu, mp.torque_pu * om, mp.beta, &cmd);
             ev.meas.i_conv[j] = mp.i_pu;
-            ev.dy[OMEGA_M + j] = motor::shaft_derivative(&p.prop_motor, b, m_tandem.unwrap_or(mp.torque_pu), m_p, om);
+            ev.dy[OMEGA_M + j] = motor::shaft_rate(d.prop_n_m, &p.prop_motor, m_tandem.unwrap_or(mp.torque_pu), m_p, om);
             // no supply (the external grid lost, grid.rs, or a blackout of the internal bus),
             // or idle on the tandem shaft (tandem.rs): the blocked inverter follows the rotor
             // (flying restart)
@@ -112,7 +112,7 @@ impl Plant {
             let fr = thruster::forces(tp, b, pd, n_rps, v_ship, v_ax);
             ev.dy[GAMMA_TH + h] = motor::soft_start_rate(&p.soft_starter, b, gam, self.thr_command(h));
             ev.dy[PITCH + h] = thruster::pitch_rate(tp, b, pd, self.inputs.thr_pitch_set[h], self.thr_ready[h]);
-            ev.dy[OMEGA_TH + h] = motor::shaft_derivative(tm, b, mp.torque_pu, fr.torque_pu, om);
+            ev.dy[OMEGA_TH + h] = motor::shaft_rate(d.thr_n_m[h], tm, mp.torque_pu, fr.torque_pu, om);
             if n.blocked {
                 ev.dy[GAMMA_TH + h] = grid::starter_dropout_rate(b, p.soft_starter.tau_s, gam);
             }
