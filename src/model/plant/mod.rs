@@ -405,10 +405,12 @@ impl Plant {
     /// measurement `ev.meas` are written (the same values bit for bit: the outputs' own
     /// arithmetic is skipped, none of it enters them) and `ev.out` holds stale values.
     fn evaluate_into(&self, y: &StateVec, ev: &mut Eval, full: bool) {
+        // field by field: `*ev = Eval::default()` built the 1.5 kB default in a temporary and
+        // copied it (a memset and two memcpy per full evaluation)
+        ev.dy = [0.0; N_STATES];
         if full {
-            *ev = Eval::default();
-        } else {
-            ev.dy = [0.0; N_STATES];
+            ev.out = Outputs::default();
+            ev.meas = Meas::default();
         }
         self.network(y, ev, full);
     }
