@@ -1,10 +1,10 @@
 //! The plant's set-up: the checks of the whole parameter set and the quantities derived once
 //! from it (bases, the hull's similarity criteria, the thrusters sized by K_TR, the hotel load).
 
-use super::{Params, N_PROP, N_THR};
+use super::{Params, N_PROP, N_SET_ELEMENTS, N_THR};
 use crate::model::complex::C64;
 use crate::model::error::ModelError;
-use crate::model::{genset, hull, hull_model, math, motor, thruster};
+use crate::model::{genset, hull, hull_model, math, motor, protection, thruster};
 use crate::units::{Bases, RPM_PER_REV_PER_S};
 
 /// Quantities derived once from the parameters.
@@ -25,6 +25,9 @@ pub(super) struct Derived {
     /// `motor::shaft_rate` (computed once instead of in every evaluation).
     pub(super) prop_n_m: f64,
     pub(super) thr_n_m: [f64; N_THR],
+    /// The elements of the sets' relay (`protection::set_elements`: the table's settings
+    /// read through its accessors), for the event functions and the relays' update.
+    pub(super) set_elements: [protection::Element; N_SET_ELEMENTS],
     /// Hotel load admittance per unit of one set's kVA at rated voltage.
     pub(super) y_hotel: C64,
     /// Rated power of one set P_r (W): the engine's rated power (`protection.rs`).
@@ -110,6 +113,7 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         prop_rated: params.prop_motor.rated(),
         prop_n_m: motor::n_m(&params.prop_motor, &bases),
         thr_n_m: thr_motor.map(|m| motor::n_m(&m, &bases)),
+        set_elements: protection::set_elements(&params.protection, params.genset.xi_max),
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,

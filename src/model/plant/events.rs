@@ -38,8 +38,7 @@ impl Plant {
         let prot = &self.params.protection;
         let rr = prot.reset_ratio;
         let set_active = prot.enabled && m.sets && m.n_on > 0;
-        let els = protection::set_elements(prot, self.params.genset.xi_max);
-        for (i, e) in els.iter().enumerate() {
+        for (i, e) in self.d.set_elements.iter().enumerate() {
             let r = &self.sw.relays[i];
             g[PICKUP + i] = if set_active { protection::pickup_g(e, rr, r.picked, protection::quantity(e, &m.relay)) } else { -1.0 };
             g[TIMER + i] = protection::timer_g(r, e.delay_s, t);

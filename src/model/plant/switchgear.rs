@@ -279,7 +279,8 @@ impl Plant {
         // relays of the sets on the bus (one aggregate: all sets see the same quantities with
         // the same settings, so an element that operates trips every set on the bus)
         let set_active = prot.enabled && m.sets && m.n_on > 0;
-        for (i, e) in protection::set_elements(&prot, self.params.genset.xi_max).iter().enumerate() {
+        let els = self.d.set_elements; // a copy: `trip_set` below borrows the plant mutably
+        for (i, e) in els.iter().enumerate() {
             let x = protection::quantity(e, &m.relay);
             if protection::update(&mut self.sw.relays[i], e, rr, t, x, set_active) == Action::Operate {
                 for k in 0..MAX_SETS {
