@@ -25,13 +25,16 @@ impl Plant {
         let b = &d.bases;
         let hs = &n.hs;
         let cmd = motor::PowerCommand { excess: ev.meas.excess, fast_rate_per_s: p.pms.fast_rate_per_s };
-        let mps: [motor::MotorPoint; N_PROP] = std::array::from_fn(|j| {
+        let point = |j: usize| {
             let u_m = n.prop_gamma[j] * n.u_bus;
             motor::operating_point_scaled(&p.prop_motor, &d.prop_rated, &n.prop_c[j], u_m, y[OMEGA_M + j])
-        });
+        };
         // the tandem drive turns one rigid shaft: every motor sees the motors' mean torque
-        let m_tandem = hy.own_screw.map(|_| tandem::shaft_torque(&mps.map(|mp| mp.torque_pu)));
-        for (j, mp) in mps.into_iter().enumerate() {
+        // (the operating points computed for it again in the loop: no array of them is built
+        // and copied in the common case without a tandem shaft)
+        let m_tandem = hy.own_screw.map(|_| tandem::shaft_torque(&std::array::from_fn(|j| point(j).torque_pu)));
+        for j in 0..N_PROP {
+            let mp = point(j);
             let alpha = y[ALPHA + j];
             let om = y[OMEGA_M + j];
             let gamma = n.prop_gamma[j];
