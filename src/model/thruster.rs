@@ -406,6 +406,42 @@ pub struct Forces {
 /// and for a stern one at −0.42 at m < 0.10, where ΔT < 0.23 T_Th. A non-finite input is
 /// read as 0.
 pub fn forces(p: &Params, bases: &Bases, pd: f64, n_rps: f64, v_ship: f64, v_axial: f64) -> Forces {
+    forces_with(p, &Factors::new(p, bases), bases, pd, n_rps, v_ship, v_axial)
+}
+
+/// The parameter-only factors of [`forces`] for one thruster and the bases, computed once
+/// (the plant keeps them with its derived quantities) by the operations `forces` used on
+/// every call, so the forces have the same bits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Factors {
+    /// √ζ_K (1), of the viscous advance (P14).
+    sqrt_zeta_k: f64,
+    /// D³ (m³), of the torque.
+    d3: f64,
+    /// ρ A_disc (kg/m), of the momentum jet speed.
+    rho_area: f64,
+    /// [`Params::torque_base_nm`] (N·m).
+    torque_base_nm: f64,
+    /// The yaw-moment base F_b L/2 (N·m).
+    moment_nm: f64,
+}
+
+impl Factors {
+    /// The factors of thruster `p` on the bases `bases`.
+    pub fn new(p: &Params, bases: &Bases) -> Factors {
+        Factors {
+            sqrt_zeta_k: p.zeta_k.sqrt(),
+            d3: p.d.powi(3),
+            rho_area: p.rho * p.disc_area(),
+            torque_base_nm: p.torque_base_nm(),
+            moment_nm: bases.moment(),
+        }
+    }
+}
+
+/// [`forces`] with its parameter-only [`Factors`] `k` computed once by the caller
+/// (`Factors::new(p, bases)`).
+pub fn forces_with(p: &Params, k: &Factors, bases: &Bases, pd: f64, n_rps: f64, v_ship: f64, v_axial: f64) -> Forces {
     let pd = finite_or_zero(pd);
     let n = finite_or_zero(n_rps);
     let v = finite_or_zero(v_ship).abs();
@@ -417,7 +453,7 @@ pub fn forces(p: &Params, bases: &Bases, pd: f64, n_rps: f64, v_ship: f64, v_axi
 
     // 1.–2. Advance: viscous part (P9, P14), plus the inflow along the jet.
     let lambda_s = lambda_s(x);
-    let lam_v = -lambda_s * p.zeta_k.sqrt();
+    let lam_v = -lambda_s * k.sqrt_zeta_k;
     let q = s * v_ax;
     let lam_a = if q == 0.0 { 0.0 } else { q / u };
     let lambda = clamp(lam_v + lam_a, -p.lambda_max, p.lambda_max);
@@ -429,11 +465,11 @@ pub fn forces(p: &Params, bases: &Bases, pd: f64, n_rps: f64, v_ship: f64, v_axi
     // 4. (P15), torque, (P16): ρ n² D⁴ = ρ (|n|D)² D².
     let rho_u2 = p.rho * u * u;
     let p_th_n = s * kp * rho_u2 * p.d * p.d;
-    let torque_nm = sgn(n) * kq * rho_u2 * p.d.powi(3);
+    let torque_nm = sgn(n) * kq * rho_u2 * k.d3;
     let t_th_n = p_th_n * (1.0 + p.t_th);
 
     // 5. Forward-speed interaction (P17)–(P21).
-    let v_s = if p.momentum_vs { (t_th_n.abs() / (p.rho * p.disc_area())).sqrt() } else { lambda_s * u };
+    let v_s = if p.momentum_vs { (t_th_n.abs() / k.rho_area).sqrt() } else { lambda_s * u };
     let m = suction::speed_ratio(v, v_s);
     let t0 = t0_rel(m, p.m_rec);
     let h_c = sgn(p.x_h) * h_c_rel(m).min(p.x_h.abs());
@@ -449,7 +485,7 @@ pub fn forces(p: &Params, bases: &Bases, pd: f64, n_rps: f64, v_ship: f64, v_axi
         p_th_n,
         t_th_n,
         torque_nm,
-        torque_pu: torque_nm / p.torque_base_nm(),
+        torque_pu: torque_nm / k.torque_base_nm,
         v_s,
         m,
         t0_rel: t0,
@@ -457,7 +493,7 @@ pub fn forces(p: &Params, bases: &Bases, pd: f64, n_rps: f64, v_ship: f64, v_axi
         side_force_n,
         yaw_moment_nm,
         side_force_pu: side_force_n / bases.force,
-        yaw_moment_pu: yaw_moment_nm / bases.moment(),
+        yaw_moment_pu: yaw_moment_nm / k.moment_nm,
     }
 }
 

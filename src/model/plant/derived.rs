@@ -28,6 +28,8 @@ pub(super) struct Derived {
     /// The elements of the sets' relay (`protection::set_elements`: the table's settings
     /// read through its accessors), for the event functions and the relays' update.
     pub(super) set_elements: [protection::Element; N_SET_ELEMENTS],
+    /// The thrusters' parameter-only factors of `thruster::forces_with`.
+    pub(super) thr_factors: [thruster::Factors; N_THR],
     /// Hotel load admittance per unit of one set's kVA at rated voltage.
     pub(super) y_hotel: C64,
     /// Rated power of one set P_r (W): the engine's rated power (`protection.rs`).
@@ -114,6 +116,7 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         prop_n_m: motor::n_m(&params.prop_motor, &bases),
         thr_n_m: thr_motor.map(|m| motor::n_m(&m, &bases)),
         set_elements: protection::set_elements(&params.protection, params.genset.xi_max),
+        thr_factors: thr.map(|t| thruster::Factors::new(&t, &bases)),
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,

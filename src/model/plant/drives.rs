@@ -112,7 +112,7 @@ impl Plant {
             let mp = motor::operating_point_scaled(tm, &d.thr_rated[h], &n.thr_c[h], gam_on * n.u_bus, om);
             let n_rps = om * tp.n0;
             let v_ax = thruster::v_axial(tp, hs.vy * b.speed, hs.omega * b.yaw_rate(), b.length);
-            let fr = thruster::forces(tp, b, pd, n_rps, v_ship, v_ax);
+            let fr = thruster::forces_with(tp, &d.thr_factors[h], b, pd, n_rps, v_ship, v_ax);
             ev.dy[GAMMA_TH + h] = motor::soft_start_rate(&p.soft_starter, b, gam, self.thr_command(h));
             ev.dy[PITCH + h] = thruster::pitch_rate(tp, b, pd, self.inputs.thr_pitch_set[h], self.thr_ready[h]);
             ev.dy[OMEGA_TH + h] = motor::shaft_rate(d.thr_n_m[h], tm, mp.torque_pu, fr.torque_pu, om);
