@@ -480,7 +480,7 @@ impl System<N_STATES> for Plant {
 impl Plant {
     /// `dy/dt` in physical seconds from one evaluation: the model's `dy/dT` times `v0 / L`.
     fn rhs_of(&self, e: &Eval, dydt: &mut StateVec) {
-        let k = 1.0 / self.d.bases.time();
+        let k = self.d.inv_time; // = 1.0 / self.d.bases.time()
         for (o, i) in dydt.iter_mut().zip(e.dy.iter()) {
             *o = i * k;
         }
