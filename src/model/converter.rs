@@ -190,6 +190,17 @@ pub fn alpha_rate_pms(
 /// `Q_in = |P_in| tan φ_in` (lagging). The motor's reactive power is supplied by the DC
 /// link, not the bus. Rebase to the generator by `S_motor / S_G`.
 pub fn input_admittance(c: &ConvParams, y_motor: C64, gamma: f64) -> C64 {
+    input_admittance_with(c, tan_phi_in(c), y_motor, gamma)
+}
+
+/// tan φ_in = √(1 − cos²φ_in)/cos φ_in (1) of the converter's input ([`input_admittance`]).
+pub fn tan_phi_in(c: &ConvParams) -> f64 {
+    (1.0 - c.cos_phi_in * c.cos_phi_in).max(0.0).sqrt() / c.cos_phi_in
+}
+
+/// [`input_admittance`] with `tan_phi` = [`tan_phi_in`]`(c)` computed once by the caller (the
+/// plant keeps it with its derived quantities: the same value, so the same bits).
+pub fn input_admittance_with(c: &ConvParams, tan_phi: f64, y_motor: C64, gamma: f64) -> C64 {
     let p_m = gamma * gamma * y_motor.re;
     let p_in = if p_m >= 0.0 {
         p_m / c.eta
@@ -198,7 +209,6 @@ pub fn input_admittance(c: &ConvParams, y_motor: C64, gamma: f64) -> C64 {
     } else {
         0.0
     };
-    let tan_phi = (1.0 - c.cos_phi_in * c.cos_phi_in).max(0.0).sqrt() / c.cos_phi_in;
     C64::new(p_in, -p_in.abs() * tan_phi)
 }
 

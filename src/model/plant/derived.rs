@@ -32,6 +32,8 @@ pub(super) struct Derived {
     pub(super) thr_factors: [thruster::Factors; N_THR],
     /// `1/(L/v0)` (1/s): relative-time derivatives to physical seconds (`Plant::rhs_of`).
     pub(super) inv_time: f64,
+    /// tan φ_in of the propulsion converters' input (`motor::tan_phi_in`).
+    pub(super) conv_tan_phi: f64,
     /// Hotel load admittance per unit of one set's kVA at rated voltage.
     pub(super) y_hotel: C64,
     /// Rated power of one set P_r (W): the engine's rated power (`protection.rs`).
@@ -120,6 +122,7 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         set_elements: protection::set_elements(&params.protection, params.genset.xi_max),
         thr_factors: thr.map(|t| thruster::Factors::new(&t, &bases)),
         inv_time: 1.0 / bases.time(),
+        conv_tan_phi: motor::tan_phi_in(&params.conv),
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,

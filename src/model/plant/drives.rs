@@ -61,7 +61,7 @@ impl Plant {
             if !full {
                 continue;
             }
-            let p_in = motor::input_admittance(&p.conv, n.prop_y[j], gamma).re * d.prop_rated.s_base_va * n.u2;
+            let p_in = motor::input_admittance_with(&p.conv, d.conv_tan_phi, n.prop_y[j], gamma).re * d.prop_rated.s_base_va * n.u2;
             let (useful_n, mut gross_n) = propeller::thrust_si(&p.propeller, p_e, b);
             if let Some(sc) = hy.own_screw {
                 gross_n = sc.thrust_n / N_PROP as f64;

@@ -120,7 +120,7 @@ impl Plant {
             let gamma = motor::gamma_of_alpha(&p.conv, alpha, enabled);
             n.prop_c[j] = motor::unit_circuit(&p.prop_motor, alpha, om);
             let ym = n.prop_c[j].admittance(&d.prop_rated);
-            let yin = motor::input_admittance(&p.conv, ym, gamma);
+            let yin = motor::input_admittance_with(&p.conv, d.conv_tan_phi, ym, gamma);
             n.prop_gamma[j] = gamma;
             n.prop_y[j] = ym;
             n.y_total_va += yin.scale(d.prop_rated.s_base_va);
