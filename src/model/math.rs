@@ -41,6 +41,28 @@ pub fn rem_euclid(x: f64, m: f64) -> f64 {
     }
 }
 
+/// `x.sin_cos()`, bit for bit, with the exact value `(x, 1)` at `x = ±0` without the library
+/// call (IEEE 754 and C's Annex F: sin(±0) = ±0, cos(±0) = 1): an angle that is exactly zero
+/// (pods at zero azimuth, as in a straight run) costs one compare.
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x == 0.0 {
+        (x, 1.0)
+    } else {
+        x.sin_cos()
+    }
+}
+
+/// `x.sin()`, bit for bit, with `sin(±0) = ±0` without the library call ([`sin_cos`]).
+#[inline]
+pub fn sin(x: f64) -> f64 {
+    if x == 0.0 {
+        x
+    } else {
+        x.sin()
+    }
+}
+
 /// Checks that a parameter (by its name) is finite and > 0.
 pub fn positive(name: &'static str, v: f64) -> Result<(), ModelError> {
     if v > 0.0 && v.is_finite() {
@@ -92,5 +114,20 @@ mod tests {
             let (a, b) = (rem_euclid(x, m), x.rem_euclid(m));
             assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()), "x = {x:e}: {a:e} vs {b:e}");
         }
+    }
+
+    /// `sin_cos` and `sin` have the bits of the library's on both sides of their shortcut
+    /// (the signed zeros, the smallest subnormals and normals, a sweep of [−20, 20)).
+    #[test]
+    fn sin_cos_has_the_bits_of_std() {
+        let mut xs = vec![0.0, -0.0, 5e-324, -5e-324, f64::MIN_POSITIVE, -f64::MIN_POSITIVE, 1e-300, 1.0, -1.0];
+        xs.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+        xs.extend((0..40_000).map(|i| -20.0 + i as f64 * 1e-3 + 1e-9));
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        for &x in &xs {
+            let ((s, c), (s0, c0)) = (sin_cos(x), x.sin_cos());
+            assert!(same(s, s0) && same(c, c0) && same(sin(x), x.sin()), "x = {x:e}");
+        }
+        assert_eq!((sin_cos(-0.0).0.to_bits(), sin(-0.0).to_bits()), ((-0.0f64).to_bits(), (-0.0f64).to_bits()));
     }
 }

@@ -198,9 +198,17 @@ pub fn attack_product(k_r: f64, chi_c: f64, eps: f64, delta: f64, vx: f64, vy: f
 pub fn attack_product_at(k_r: f64, chi_c: f64, eps: f64, delta: f64, f: &Inflow) -> f64 {
     let (delta, v2, beta) = (finite_or_zero(delta), f.v2, f.beta);
     let a = beta.abs();
-    let (g, beta_d) =
-        if a <= FRAC_PI_2 { (1.0, beta) } else { (-(2.0 * beta).cos(), beta.signum() * (PI - a)) };
+    let (g, beta_d) = if a <= FRAC_PI_2 { (1.0, beta) } else { astern(beta, a) };
     -k_r * delta * g * v2 - chi_c * (beta_d * v2 - eps * f.omega * f.v)
+}
+
+/// `(g, β_d)` of [`attack_product_at`] astern (|β| = `a` > π/2). Out of line: inlined, the
+/// compiler computed its `cos 2β` in every evaluation, ahead or astern (one `cos` call per
+/// evaluation of the plant).
+#[cold]
+#[inline(never)]
+fn astern(beta: f64, a: f64) -> (f64, f64) {
+    (-(2.0 * beta).cos(), beta.signum() * (PI - a))
 }
 
 /// (P35): the rudder's forces at angle δ (rad, + bow to starboard):
@@ -361,9 +369,9 @@ pub fn pod_forces(pod: &PodParams, azimuth: f64, thrust_pu: f64, vx: f64, vy: f6
 pub fn pod_forces_at(pod: &PodParams, azimuth: f64, thrust_pu: f64, f: &Inflow) -> Forces {
     let az = finite_or_zero(azimuth);
     let p = finite_or_zero(thrust_pu);
-    let delta_eff = 0.5 * (2.0 * az).sin();
+    let delta_eff = 0.5 * math::sin(2.0 * az);
     let b = attack_product_at(pod.k_r, pod.chi_c, pod.eps, delta_eff, f);
-    let (s, c) = az.sin_cos();
+    let (s, c) = math::sin_cos(az);
     let x = p * c - pod.c_rx * b.abs();
     let y = -p * s + pod.c_ry * b;
     Forces { x, y, n: 2.0 * (pod.x_pod * y - pod.y_pod * x) }
