@@ -1,10 +1,10 @@
 //! The plant's set-up: the checks of the whole parameter set and the quantities derived once
 //! from it (bases, the hull's similarity criteria, the thrusters sized by K_TR, the hotel load).
 
-use super::{Params, N_PROP, N_THR};
+use super::{Params, N_PROP, N_SET_ELEMENTS, N_THR};
 use crate::model::complex::C64;
 use crate::model::error::ModelError;
-use crate::model::{genset, hull, hull_model, math, motor, thruster};
+use crate::model::{genset, hull, hull_model, math, motor, protection, thruster};
 use crate::units::{Bases, RPM_PER_REV_PER_S};
 
 /// Quantities derived once from the parameters.
@@ -21,6 +21,19 @@ pub(super) struct Derived {
     pub(super) thr_rated: [motor::RatedPoint; N_THR],
     /// Rated point of a propulsion motor (its `s_base_va` is the base of its admittance).
     pub(super) prop_rated: motor::RatedPoint,
+    /// (P27) criterion N_M of a propulsion motor and of each thruster motor (1), for
+    /// `motor::shaft_rate` (computed once instead of in every evaluation).
+    pub(super) prop_n_m: f64,
+    pub(super) thr_n_m: [f64; N_THR],
+    /// The elements of the sets' relay (`protection::set_elements`: the table's settings
+    /// read through its accessors), for the event functions and the relays' update.
+    pub(super) set_elements: [protection::Element; N_SET_ELEMENTS],
+    /// The thrusters' parameter-only factors of `thruster::forces_with`.
+    pub(super) thr_factors: [thruster::Factors; N_THR],
+    /// `1/(L/v0)` (1/s): relative-time derivatives to physical seconds (`Plant::rhs_of`).
+    pub(super) inv_time: f64,
+    /// tan φ_in of the propulsion converters' input (`motor::tan_phi_in`).
+    pub(super) conv_tan_phi: f64,
     /// Hotel load admittance per unit of one set's kVA at rated voltage.
     pub(super) y_hotel: C64,
     /// Rated power of one set P_r (W): the engine's rated power (`protection.rs`).
@@ -104,6 +117,12 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         thr_present,
         thr_rated,
         prop_rated: params.prop_motor.rated(),
+        prop_n_m: motor::n_m(&params.prop_motor, &bases),
+        thr_n_m: thr_motor.map(|m| motor::n_m(&m, &bases)),
+        set_elements: protection::set_elements(&params.protection, params.genset.xi_max),
+        thr_factors: thr.map(|t| thruster::Factors::new(&t, &bases)),
+        inv_time: 1.0 / bases.time(),
+        conv_tan_phi: motor::tan_phi_in(&params.conv),
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,

@@ -25,13 +25,16 @@ impl Plant {
         let b = &d.bases;
         let hs = &n.hs;
         let cmd = motor::PowerCommand { excess: ev.meas.excess, fast_rate_per_s: p.pms.fast_rate_per_s };
-        let mps: [motor::MotorPoint; N_PROP] = std::array::from_fn(|j| {
+        let point = |j: usize| {
             let u_m = n.prop_gamma[j] * n.u_bus;
             motor::operating_point_scaled(&p.prop_motor, &d.prop_rated, &n.prop_c[j], u_m, y[OMEGA_M + j])
-        });
+        };
         // the tandem drive turns one rigid shaft: every motor sees the motors' mean torque
-        let m_tandem = hy.own_screw.map(|_| tandem::shaft_torque(&mps.map(|mp| mp.torque_pu)));
-        for (j, mp) in mps.into_iter().enumerate() {
+        // (the operating points computed for it again in the loop: no array of them is built
+        // and copied in the common case without a tandem shaft)
+        let m_tandem = hy.own_screw.map(|_| tandem::shaft_torque(&std::array::from_fn(|j| point(j).torque_pu)));
+        for j in 0..N_PROP {
+            let mp = point(j);
             let alpha = y[ALPHA + j];
             let om = y[OMEGA_M + j];
             let gamma = n.prop_gamma[j];
@@ -41,7 +44,7 @@ impl Plant {
             };
             ev.dy[ALPHA + j] = motor::alpha_rate_pms(&p.conv, b, alpha, n.alpha_set[j], mp.i_pu, mp.torque_pu * om, mp.beta, &cmd);
             ev.meas.i_conv[j] = mp.i_pu;
-            ev.dy[OMEGA_M + j] = motor::shaft_derivative(&p.prop_motor, b, m_tandem.unwrap_or(mp.torque_pu), m_p, om);
+            ev.dy[OMEGA_M + j] = motor::shaft_rate(d.prop_n_m, &p.prop_motor, m_tandem.unwrap_or(mp.torque_pu), m_p, om);
             // no supply (the external grid lost, grid.rs, or a blackout of the internal bus),
             // or idle on the tandem shaft (tandem.rs): the blocked inverter follows the rotor
             // (flying restart)
@@ -58,7 +61,7 @@ impl Plant {
             if !full {
                 continue;
             }
-            let p_in = motor::input_admittance(&p.conv, n.prop_y[j], gamma).re * d.prop_rated.s_base_va * n.u2;
+            let p_in = motor::input_admittance_with(&p.conv, d.conv_tan_phi, n.prop_y[j], gamma).re * d.prop_rated.s_base_va * n.u2;
             let (useful_n, mut gross_n) = propeller::thrust_si(&p.propeller, p_e, b);
             if let Some(sc) = hy.own_screw {
                 gross_n = sc.thrust_n / N_PROP as f64;
@@ -109,10 +112,10 @@ impl Plant {
             let mp = motor::operating_point_scaled(tm, &d.thr_rated[h], &n.thr_c[h], gam_on * n.u_bus, om);
             let n_rps = om * tp.n0;
             let v_ax = thruster::v_axial(tp, hs.vy * b.speed, hs.omega * b.yaw_rate(), b.length);
-            let fr = thruster::forces(tp, b, pd, n_rps, v_ship, v_ax);
+            let fr = thruster::forces_with(tp, &d.thr_factors[h], b, pd, n_rps, v_ship, v_ax);
             ev.dy[GAMMA_TH + h] = motor::soft_start_rate(&p.soft_starter, b, gam, self.thr_command(h));
             ev.dy[PITCH + h] = thruster::pitch_rate(tp, b, pd, self.inputs.thr_pitch_set[h], self.thr_ready[h]);
-            ev.dy[OMEGA_TH + h] = motor::shaft_derivative(tm, b, mp.torque_pu, fr.torque_pu, om);
+            ev.dy[OMEGA_TH + h] = motor::shaft_rate(d.thr_n_m[h], tm, mp.torque_pu, fr.torque_pu, om);
             if n.blocked {
                 ev.dy[GAMMA_TH + h] = grid::starter_dropout_rate(b, p.soft_starter.tau_s, gam);
             }

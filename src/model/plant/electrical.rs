@@ -77,8 +77,8 @@ impl Plant {
             prop_y: [C64::ZERO; N_PROP],
             thr_y: [C64::ZERO; N_THR],
             // placeholders, each overwritten by `loads` (an absent thruster's is never read)
-            prop_c: std::array::from_fn(|_| motor::UnitCircuit::ZERO),
-            thr_c: std::array::from_fn(|_| motor::UnitCircuit::ZERO),
+            prop_c: [motor::UnitCircuit::ZERO; N_PROP],
+            thr_c: [motor::UnitCircuit::ZERO; N_THR],
             alpha_set,
         };
         self.loads(y, &mut n);
@@ -120,7 +120,7 @@ impl Plant {
             let gamma = motor::gamma_of_alpha(&p.conv, alpha, enabled);
             n.prop_c[j] = motor::unit_circuit(&p.prop_motor, alpha, om);
             let ym = n.prop_c[j].admittance(&d.prop_rated);
-            let yin = motor::input_admittance(&p.conv, ym, gamma);
+            let yin = motor::input_admittance_with(&p.conv, d.conv_tan_phi, ym, gamma);
             n.prop_gamma[j] = gamma;
             n.prop_y[j] = ym;
             n.y_total_va += yin.scale(d.prop_rated.s_base_va);

@@ -405,10 +405,12 @@ impl Plant {
     /// measurement `ev.meas` are written (the same values bit for bit: the outputs' own
     /// arithmetic is skipped, none of it enters them) and `ev.out` holds stale values.
     fn evaluate_into(&self, y: &StateVec, ev: &mut Eval, full: bool) {
+        // field by field: `*ev = Eval::default()` built the 1.5 kB default in a temporary and
+        // copied it (a memset and two memcpy per full evaluation)
+        ev.dy = [0.0; N_STATES];
         if full {
-            *ev = Eval::default();
-        } else {
-            ev.dy = [0.0; N_STATES];
+            ev.out = Outputs::default();
+            ev.meas = Meas::default();
         }
         self.network(y, ev, full);
     }
@@ -478,7 +480,7 @@ impl System<N_STATES> for Plant {
 impl Plant {
     /// `dy/dt` in physical seconds from one evaluation: the model's `dy/dT` times `v0 / L`.
     fn rhs_of(&self, e: &Eval, dydt: &mut StateVec) {
-        let k = 1.0 / self.d.bases.time();
+        let k = self.d.inv_time; // = 1.0 / self.d.bases.time()
         for (o, i) in dydt.iter_mut().zip(e.dy.iter()) {
             *o = i * k;
         }
