@@ -26,7 +26,8 @@
 //! tracker and the extremes since `maneuver.start`, N_DISCRETE × f64; version 3 added the
 //! switchgear and the quality tracker; version 4 the extremes, the checksum, the PI step
 //! control's memory and the stiff method's kept Jacobian in the solver's carried state;
-//! version 5 the stiff method's known Jacobian pattern after it).
+//! version 5 the stiff method's known Jacobian pattern after it; version 6 the located
+//! extremes' windows, the last two samples of every tracked signal, after each tracker's record).
 //! Outputs are not stored: they are recomputed from the state. The plant's derived
 //! quantities are rebuilt from the parameters. A change of this layout bumps
 //! [`FORMAT_VERSION`], which changes the GUID (version 4 added the checksum, together with the extremes).
@@ -47,7 +48,7 @@ use super::types::Status;
 use super::variables::{Access, Data, Value, VARIABLES};
 
 /// Version of the serialized layout (enters the GUID).
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 /// First bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"ESHIPFMU";
 /// Header length in bytes.

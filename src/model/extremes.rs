@@ -12,6 +12,7 @@
 
 use super::error::ModelError;
 use super::io::{Outputs, MAX_SETS, N_PROP, N_THR};
+use super::peak::Window;
 
 /// The extremes as outputs (0 before `maneuver.start`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -40,8 +41,11 @@ pub struct ExtremesOut {
     pub f_max_pu: f64,
 }
 
-/// Number of values in [`Tracker::to_array`]: flags, then the fields of [`ExtremesOut`].
-pub const N_DISCRETE: usize = 2 + 2 * N_PROP + 2 * N_THR + 2 * MAX_SETS + 4;
+/// Number of values of the extremes in [`Tracker::to_array`]: flags, then the fields of
+/// [`ExtremesOut`].
+const N_EXTREMES: usize = 2 + 2 * N_PROP + 2 * N_THR + 2 * MAX_SETS + 4;
+/// Number of values in [`Tracker::to_array`]: the extremes, then the located-peak window.
+pub const N_DISCRETE: usize = N_EXTREMES + Window::<M>::LEN;
 
 /// The running extremes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -50,6 +54,8 @@ pub struct Tracker {
     /// A live-bus frequency has been seen since the start.
     f_seen: bool,
     x: ExtremesOut,
+    /// The last two samples, for the located extremes (`peak.rs`).
+    win: Window<M>,
 }
 
 fn max_in(a: &mut f64, v: f64) {
@@ -58,11 +64,30 @@ fn max_in(a: &mut f64, v: f64) {
     }
 }
 
+/// Number of signals in the located-peak window: per propulsion motor current and |torque|,
+/// per thruster motor current and |torque|, per set current and power, bus voltage and
+/// frequency (NaN while the bus is dead).
+const M: usize = 2 * N_PROP + 2 * N_THR + 2 * MAX_SETS + 2;
+
+/// The window's signals at one sample.
+fn signals(live: bool, out: &Outputs, f_rated_hz: f64) -> [f64; M] {
+    let mut x = [0.0; M];
+    let per_unit = out.prop.iter().flat_map(|o| [o.i_pu, o.m_pu.abs()]);
+    let thr = out.thr.iter().flat_map(|o| [o.i_pu, o.m_pu.abs()]);
+    let sets = out.genset.iter().flat_map(|o| [o.i_pu, o.p_w]);
+    let f = if live { out.bus_f_hz / f_rated_hz } else { f64::NAN };
+    for (o, v) in x.iter_mut().zip(per_unit.chain(thr).chain(sets).chain([out.bus_u_pu, f])) {
+        *o = v;
+    }
+    x
+}
+
 impl Tracker {
     /// One sample at time `t` (s) of the plant's outputs `out`; `start` is the held
     /// `maneuver.start` input, `live` whether the bus is supplied, `f_rated_hz` the rated
-    /// frequency.
-    pub fn update(&mut self, start: bool, t: f64, live: bool, out: &Outputs, f_rated_hz: f64) {
+    /// frequency; with `locate` a smooth extreme between the last three samples is located
+    /// (`peak.rs`) and counts like a sample.
+    pub fn update(&mut self, start: bool, t: f64, live: bool, out: &Outputs, f_rated_hz: f64, locate: bool) {
         if !self.started {
             if !start {
                 return;
@@ -70,26 +95,41 @@ impl Tracker {
             self.started = true;
             self.x = ExtremesOut { t_start: t, u_min_pu: out.bus_u_pu, u_max_pu: out.bus_u_pu, ..ExtremesOut::default() };
         }
+        let x = signals(live, out, f_rated_hz);
+        let located = self.win.push(t, &x, locate);
+        self.take(&x);
+        self.take(&located);
+    }
+
+    /// The plant's discrete state changed after the last sample: no located extreme spans it.
+    pub fn cut(&mut self) {
+        self.win.cut();
+    }
+
+    /// The extremes with the values `a` (a sample or the located candidates, in the order of
+    /// [`signals`]; NaN takes no part).
+    fn take(&mut self, a: &[f64; M]) {
         let x = &mut self.x;
+        const THR: usize = 2 * N_PROP;
+        const SETS: usize = THR + 2 * N_THR;
         for j in 0..N_PROP {
-            max_in(&mut x.prop_i_max_pu[j], out.prop[j].i_pu);
-            max_in(&mut x.prop_m_max_pu[j], out.prop[j].m_pu.abs());
+            max_in(&mut x.prop_i_max_pu[j], a[2 * j]);
+            max_in(&mut x.prop_m_max_pu[j], a[2 * j + 1]);
         }
         for h in 0..N_THR {
-            max_in(&mut x.thr_i_max_pu[h], out.thr[h].i_pu);
-            max_in(&mut x.thr_m_max_pu[h], out.thr[h].m_pu.abs());
+            max_in(&mut x.thr_i_max_pu[h], a[THR + 2 * h]);
+            max_in(&mut x.thr_m_max_pu[h], a[THR + 2 * h + 1]);
         }
         for k in 0..MAX_SETS {
-            max_in(&mut x.gen_i_max_pu[k], out.genset[k].i_pu);
-            max_in(&mut x.gen_p_max_w[k], out.genset[k].p_w);
+            max_in(&mut x.gen_i_max_pu[k], a[SETS + 2 * k]);
+            max_in(&mut x.gen_p_max_w[k], a[SETS + 2 * k + 1]);
         }
-        let u = out.bus_u_pu;
+        let (u, f) = (a[M - 2], a[M - 1]);
         if u.is_finite() {
             x.u_min_pu = x.u_min_pu.min(u);
             x.u_max_pu = x.u_max_pu.max(u);
         }
-        let f = out.bus_f_hz / f_rated_hz;
-        if live && f.is_finite() {
+        if f.is_finite() {
             if self.f_seen {
                 x.f_min_pu = x.f_min_pu.min(f);
                 x.f_max_pu = x.f_max_pu.max(f);
@@ -118,21 +158,23 @@ impl Tracker {
         for (o, v) in a.iter_mut().zip(scalars.iter().chain(arrays.into_iter().flatten())) {
             *o = *v;
         }
+        self.win.to_array(&mut a[N_EXTREMES..]);
         a
     }
 
     /// Inverse of [`Tracker::to_array`].
     pub fn from_array(a: &[f64; N_DISCRETE]) -> Result<Tracker, ModelError> {
         let bad = |detail: String| ModelError::BadState { what: "extremes tracker", detail };
-        if a.iter().any(|v| !v.is_finite()) {
+        if a[..N_EXTREMES].iter().any(|v| !v.is_finite()) {
             return Err(bad("a value is not finite".into()));
         }
+        let win = Window::from_array(&a[N_EXTREMES..], "extremes tracker's window")?;
         if !(0.0..4.0).contains(&a[0]) || a[0].fract() != 0.0 {
             return Err(bad(format!("invalid flags {}", a[0])));
         }
         let fl = a[0] as u8;
         let mut x = ExtremesOut { t_start: a[1], u_min_pu: a[2], u_max_pu: a[3], f_min_pu: a[4], f_max_pu: a[5], ..ExtremesOut::default() };
-        let mut rest = a[6..].iter().copied();
+        let mut rest = a[6..N_EXTREMES].iter().copied();
         let arrays: [&mut [f64]; 6] =
             [&mut x.prop_i_max_pu, &mut x.prop_m_max_pu, &mut x.thr_i_max_pu, &mut x.thr_m_max_pu, &mut x.gen_i_max_pu, &mut x.gen_p_max_w];
         for arr in arrays {
@@ -140,7 +182,7 @@ impl Tracker {
                 *v = rest.next().unwrap_or(0.0);
             }
         }
-        Ok(Tracker { started: fl & 1 != 0, f_seen: fl & 2 != 0, x })
+        Ok(Tracker { started: fl & 1 != 0, f_seen: fl & 2 != 0, x, win })
     }
 }
 
@@ -157,15 +199,16 @@ mod tests {
         o
     }
 
+    /// The sampled extremes (location off: these samples make a peak at t = 3).
     #[test]
     fn starts_with_maneuver_start_and_keeps_the_extremes() {
         let mut t = Tracker::default();
-        t.update(false, 1.0, true, &out(5.0, 0.5, 40.0), 50.0);
+        t.update(false, 1.0, true, &out(5.0, 0.5, 40.0), 50.0, false);
         assert_eq!(t.outputs().t_start, -1.0, "nothing before maneuver.start");
         assert_eq!(t.outputs().prop_i_max_pu[1], 0.0);
-        t.update(true, 2.0, true, &out(0.3, 0.98, 49.0), 50.0);
-        t.update(true, 3.0, true, &out(0.4, 0.95, 50.5), 50.0);
-        t.update(false, 4.0, false, &out(0.2, 1.01, 0.0), 50.0); // dead bus: no frequency
+        t.update(true, 2.0, true, &out(0.3, 0.98, 49.0), 50.0, false);
+        t.update(true, 3.0, true, &out(0.4, 0.95, 50.5), 50.0, false);
+        t.update(false, 4.0, false, &out(0.2, 1.01, 0.0), 50.0, false); // dead bus: no frequency
         let x = t.outputs();
         assert_eq!(x.t_start, 2.0);
         assert_eq!((x.prop_i_max_pu[1], x.prop_m_max_pu[0], x.thr_i_max_pu[0]), (0.4, 0.8, 0.4 * 3.0));
@@ -177,5 +220,32 @@ mod tests {
         let mut bad = t.to_array();
         bad[0] = 0.5;
         assert!(Tracker::from_array(&bad).is_err());
+    }
+
+    /// A smooth peak between the samples is located (the parabola through three samples of a
+    /// parabola is exact): current 1 at t = 2.6 between samples 0.964, 0.984, 0.804; the
+    /// same samples with a cut after t = 3 (a discrete change there) keep the sampled values.
+    #[test]
+    fn a_peak_between_samples_is_located_unless_a_cut_lies_between() {
+        let i = |t: f64| 1.0 - 0.1 * (t - 2.6) * (t - 2.6);
+        let run = |cut: bool| {
+            let mut tr = Tracker::default();
+            for t in [2.0, 3.0, 4.0] {
+                tr.update(true, t, true, &out(i(t), 1.0, 50.0), 50.0, true);
+                if cut && t == 3.0 {
+                    tr.cut();
+                }
+            }
+            tr
+        };
+        let x = run(false).outputs();
+        assert!((x.prop_i_max_pu[1] - 1.0).abs() < 1e-14, "{}", x.prop_i_max_pu[1]);
+        assert!((x.prop_m_max_pu[0] - 2.0).abs() < 1e-14 && (x.thr_i_max_pu[0] - 3.0).abs() < 1e-14);
+        assert!((x.gen_p_max_w[1] - 1e6).abs() < 1e-6);
+        assert_eq!((x.u_min_pu, x.u_max_pu, x.f_min_pu), (1.0, 1.0, 1.0), "flat: nothing located");
+        let c = run(true).outputs();
+        assert_eq!((c.prop_i_max_pu[1], c.gen_p_max_w[1]), (i(3.0), 1e6 * i(3.0)));
+        let tr = run(false);
+        assert_eq!(Tracker::from_array(&tr.to_array()).unwrap(), tr, "the window round-trips");
     }
 }

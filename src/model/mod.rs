@@ -24,6 +24,7 @@ pub mod mmg;
 pub mod mmg_regress;
 pub mod motor;
 pub mod plant;
+pub mod peak;
 pub mod pms;
 pub mod propeller;
 pub mod propeller4q;

@@ -22,8 +22,9 @@
 //! at every located event (a step is at most `solver.h_max`; the frequency and voltage vary
 //! smoothly inside it).
 
-use super::io::QualityOut;
+use super::io::{QualityOut, N_PROP};
 use super::error::ModelError;
+use super::peak::Window;
 
 /// Class limits and recovery bands (per unit of the ratings, times in s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,6 +46,10 @@ pub struct Params {
     pub f_recovery_limit_s: f64,
     /// Longest voltage recovery time (s). Default 1.5 s.
     pub u_recovery_limit_s: f64,
+    /// Locate a smooth extreme between samples (`peak.rs`, docs/model.md §16b), here and in
+    /// the extremes since `maneuver.start`. Default true; false keeps the sampled extremes
+    /// only (the tests and the tolerance probe compare the two; not an FMU parameter).
+    pub locate: bool,
 }
 
 impl Default for Params {
@@ -58,6 +63,7 @@ impl Default for Params {
             u_rise_limit: 0.20,
             f_recovery_limit_s: 5.0,
             u_recovery_limit_s: 1.5,
+            locate: true,
         }
     }
 }
@@ -101,8 +107,8 @@ pub struct Sample {
     pub xi: f64,
     /// Active power of a set on the bus, per unit of P_r (0 if none).
     pub p: f64,
-    /// Largest propulsion-motor current, per unit.
-    pub i_conv: f64,
+    /// Propulsion-motor currents, per unit.
+    pub i_conv: [f64; N_PROP],
     /// The sets are in the model (false with an external grid: no set quantities).
     pub sets: bool,
 }
@@ -117,8 +123,24 @@ pub fn band_g(p: &Params, s: &Sample, f_out: bool) -> (f64, f64) {
     (if gf.is_nan() { -1.0 } else { gf }, if gu.is_nan() { -1.0 } else { gu })
 }
 
-/// Number of values in [`Tracker::to_array`].
-pub const N_DISCRETE: usize = 16;
+/// Number of signals in the located-peak window: frequency (NaN while the bus is dead),
+/// voltage, the set's current, rack and power (NaN unless sets are on a live bus), each
+/// propulsion motor's current.
+const M: usize = 5 + N_PROP;
+/// Number of the record's own values in [`Tracker::to_array`].
+const N_RECORD: usize = 16;
+/// Number of values in [`Tracker::to_array`]: the record, then the located-peak window.
+pub const N_DISCRETE: usize = N_RECORD + Window::<M>::LEN;
+
+/// The window's signals of a sample.
+fn signals(s: &Sample) -> [f64; M] {
+    let on = s.sets && s.live;
+    let set = |v: f64| if on { v } else { f64::NAN };
+    let mut x = [f64::NAN; M];
+    x[..5].copy_from_slice(&[if s.live { s.f } else { f64::NAN }, s.u, set(s.i_g), set(s.xi), set(s.p)]);
+    x[5..].copy_from_slice(&s.i_conv);
+    x
+}
 
 /// The running quality-of-supply record.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -147,6 +169,8 @@ pub struct Tracker {
     u_exit: f64,
     u_rec_max: f64,
     blackout: bool,
+    /// The last two samples, for the located extremes (`peak.rs`).
+    win: Window<M>,
 }
 
 fn flag(b: bool) -> f64 {
@@ -158,9 +182,12 @@ fn flag(b: bool) -> f64 {
 }
 
 impl Tracker {
-    /// Takes one sample (at an accepted step or a located event).
+    /// Takes one sample (at an accepted step or a located event); with `p.locate` a smooth
+    /// extreme between the last three samples is located (`peak.rs`) and counts like one.
     pub fn update(&mut self, p: &Params, s: &Sample) {
         if !(s.t.is_finite() && s.u.is_finite() && s.f.is_finite()) {
+            // no arc spans a non-finite sample
+            self.win.push(f64::NAN, &[f64::NAN; M], false);
             return;
         }
         if !self.started {
@@ -171,28 +198,13 @@ impl Tracker {
             self.xi_max = s.xi;
             self.p_max = s.p;
             self.p_min = s.p;
-            self.i_conv_max = s.i_conv;
+            self.i_conv_max = s.i_conv.iter().fold(0.0, |a: f64, b| a.max(*b));
         }
-        self.u_min = self.u_min.min(s.u);
-        self.u_max = self.u_max.max(s.u);
-        self.u_dev_max = self.u_dev_max.max((s.u - 1.0).abs());
-        self.i_conv_max = self.i_conv_max.max(s.i_conv);
-        if s.sets && s.live {
-            self.i_max = self.i_max.max(s.i_g);
-            self.xi_max = self.xi_max.max(s.xi);
-            self.p_max = self.p_max.max(s.p);
-            self.p_min = self.p_min.min(s.p);
-        }
-        if s.live {
-            if !self.f_started {
-                self.f_started = true;
-                self.f_min = s.f;
-                self.f_max = s.f;
-            }
-            self.f_min = self.f_min.min(s.f);
-            self.f_max = self.f_max.max(s.f);
-            self.f_dev_max = self.f_dev_max.max((s.f - 1.0).abs());
-        } else {
+        let x = signals(s);
+        let located = self.win.push(s.t, &x, p.locate);
+        self.take(&x);
+        self.take(&located);
+        if !s.live {
             self.blackout = true;
         }
         let (gf, gu) = band_g(p, s, self.f_out);
@@ -210,6 +222,45 @@ impl Tracker {
             self.u_rec_max = self.u_rec_max.max(s.t - self.u_exit);
         }
         self.u_out = u_out;
+    }
+
+    /// The plant's discrete state changed after the last sample: no located extreme spans it.
+    pub fn cut(&mut self) {
+        self.win.cut();
+    }
+
+    /// The extremes with the values `a` (a sample or the located candidates, in the order of
+    /// [`signals`]; NaN takes no part).
+    fn take(&mut self, a: &[f64; M]) {
+        let [f, u, i_g, xi, p] = [a[0], a[1], a[2], a[3], a[4]];
+        if u.is_finite() {
+            self.u_min = self.u_min.min(u);
+            self.u_max = self.u_max.max(u);
+            self.u_dev_max = self.u_dev_max.max((u - 1.0).abs());
+        }
+        for i in a[5..].iter().filter(|v| v.is_finite()) {
+            self.i_conv_max = self.i_conv_max.max(*i);
+        }
+        if i_g.is_finite() {
+            self.i_max = self.i_max.max(i_g);
+        }
+        if xi.is_finite() {
+            self.xi_max = self.xi_max.max(xi);
+        }
+        if p.is_finite() {
+            self.p_max = self.p_max.max(p);
+            self.p_min = self.p_min.min(p);
+        }
+        if f.is_finite() {
+            if !self.f_started {
+                self.f_started = true;
+                self.f_min = f;
+                self.f_max = f;
+            }
+            self.f_min = self.f_min.min(f);
+            self.f_max = self.f_max.max(f);
+            self.f_dev_max = self.f_dev_max.max((f - 1.0).abs());
+        }
     }
 
     /// The outputs at time `t`, with `now` (the present, not yet recorded sample) merged in,
@@ -247,7 +298,8 @@ impl Tracker {
 
     /// The tracker as numbers (for the FMU state).
     pub fn to_array(&self) -> [f64; N_DISCRETE] {
-        [
+        let mut a = [0.0; N_DISCRETE];
+        let record = [
             flag(self.started) + 2.0 * flag(self.f_started) + 4.0 * flag(self.f_out) + 8.0 * flag(self.u_out) + 16.0 * flag(self.blackout),
             self.f_min,
             self.f_max,
@@ -264,14 +316,18 @@ impl Tracker {
             self.f_rec_max,
             self.u_exit,
             self.u_rec_max,
-        ]
+        ];
+        a[..N_RECORD].copy_from_slice(&record);
+        self.win.to_array(&mut a[N_RECORD..]);
+        a
     }
 
     /// Inverse of [`Tracker::to_array`].
     pub fn from_array(a: &[f64; N_DISCRETE]) -> Result<Tracker, ModelError> {
-        if a.iter().any(|v| !v.is_finite()) {
+        if a[..N_RECORD].iter().any(|v| !v.is_finite()) {
             return Err(ModelError::BadState { what: "quality tracker", detail: "a value is not finite".into() });
         }
+        let win = Window::from_array(&a[N_RECORD..], "quality tracker's window")?;
         if !(0.0..32.0).contains(&a[0]) || a[0].fract() != 0.0 {
             return Err(ModelError::BadState { what: "quality tracker", detail: format!("invalid flags {}", a[0]) });
         }
@@ -297,6 +353,7 @@ impl Tracker {
             f_rec_max: a[13],
             u_exit: a[14],
             u_rec_max: a[15],
+            win,
         })
     }
 }
@@ -306,14 +363,15 @@ mod tests {
     use super::*;
 
     fn s(t: f64, f: f64, u: f64) -> Sample {
-        Sample { t, live: true, f, u, i_g: 0.5, xi: 0.5, p: 0.4, i_conv: 0.3, sets: true }
+        Sample { t, live: true, f, u, i_g: 0.5, xi: 0.5, p: 0.4, i_conv: [0.3, 0.3], sets: true }
     }
 
     #[test]
     fn a_dip_and_its_recovery() {
         // Load-test bands (±1 %, ±3 %). Voltage dips to 0.88 at t = 1 … leaves the ±3 % band at
         // 1.0, back at 1.8: recovery time 0.8 s, dip 12 %: within the limits.
-        let p = Params { f_band: 0.01, u_band_low: 0.03, u_band_high: 0.03, ..Params::default() };
+        // the samples' own extremes (location off: these samples make peaks between them)
+        let p = Params { f_band: 0.01, u_band_low: 0.03, u_band_high: 0.03, locate: false, ..Params::default() };
         let mut q = Tracker::default();
         q.update(&p, &s(0.0, 1.0, 1.0));
         q.update(&p, &s(1.0, 0.995, 0.97));
@@ -337,7 +395,7 @@ mod tests {
         // The default (UR E5) bands: −10 %/+6 %, ±5 %. The samples put the dip below 0.90 from
         // 1.2 to 1.5 (0.3 s), the swell above 1.06 from 2.0 to 2.5 (0.5 s, the longest), the
         // frequency outside ±5 % from 1.2 to 1.5.
-        let d = Params::default();
+        let d = Params { locate: false, ..Params::default() };
         let mut q = Tracker::default();
         for (t, f, u) in [(0.0, 1.0, 1.0), (1.0, 0.96, 0.97), (1.2, 0.94, 0.88), (1.5, 0.96, 0.92), (2.0, 1.0, 1.07), (2.5, 1.0, 1.0)] {
             q.update(&d, &s(t, f, u));

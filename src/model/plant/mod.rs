@@ -285,6 +285,9 @@ impl Plant {
     /// starts from the evaluation kept there, and keeps its own last one for the next step
     /// (`handoff.rs`: the same evaluation bit for bit).
     pub fn set_inputs(&mut self, inputs: Inputs, t: f64, y: &mut StateVec) {
+        if inputs != self.inputs {
+            self.cut_extremes();
+        }
         self.inputs = inputs;
         self.discrete_update_from(t, y, true, true);
     }
@@ -366,13 +369,34 @@ impl Plant {
 
     /// The maneuver tracker takes the point at time `t` (accepted steps, located events and
     /// communication points), with the braking power from `out`, the outputs of the
-    /// evaluation of `y` that `discrete_update` makes anyway.
-    fn track(&mut self, t: f64, y: &StateVec, out: &Outputs) {
+    /// evaluation of `y` that `discrete_update` makes anyway. Returns whether the steering
+    /// set-points changed (the zig-zag's switch: a break for the located extremes).
+    fn track(&mut self, t: f64, y: &StateVec, out: &Outputs) -> bool {
         let mut q = self.track_point(t, y);
         if self.tracker.started() || self.inputs.maneuver_start {
             q.p_brake_w = out.prop.iter().map(|o| o.p_brake_w).sum();
         }
+        let steer = |p: &Plant| -> [u64; 1 + N_PROP] {
+            std::array::from_fn(|i| if i == 0 { p.rudder_set() } else { p.azimuth_set(i - 1) }.to_bits())
+        };
+        let before = steer(self);
         self.tracker.update(&self.params.maneuver, self.inputs.maneuver_start, &q);
+        steer(self) != before
+    }
+
+    /// The quality and extremes trackers take the sample of one evaluation at time `t`.
+    fn sample_extremes(&mut self, t: f64, m: &Meas, out: &Outputs) {
+        let s = self.sample(t, m);
+        self.quality.update(&self.params.quality, &s);
+        let f_r = self.params.genset.f_rated_hz;
+        self.extremes.update(self.inputs.maneuver_start, t, m.live, out, f_r, self.params.quality.locate);
+    }
+
+    /// The plant's discrete state changed after the last sample (a breaker, trip, relay, PMS
+    /// action, interlock, input or steering switch): no located extreme spans it (`peak.rs`).
+    fn cut_extremes(&mut self) {
+        self.quality.cut();
+        self.extremes.cut();
     }
 
     /// The quality-of-supply sample of a measurement at time `t`.
@@ -386,7 +410,7 @@ impl Plant {
             i_g: if on { m.relay.i_g } else { 0.0 },
             xi: if on { m.relay.xi } else { 0.0 },
             p: if on { m.relay.p } else { 0.0 },
-            i_conv: m.i_conv.iter().fold(0.0, |a: f64, b| a.max(*b)),
+            i_conv: m.i_conv,
             sets: m.sets,
         }
     }
@@ -486,6 +510,7 @@ impl Plant {
 
     /// The body of [`System::on_accepted`].
     fn accepted(&mut self, t: f64, y: &mut StateVec) {
+        let ready = self.thr_ready;
         for h in 0..N_THR {
             if self.d.thr_present[h] {
                 self.thr_ready[h] = thruster::ready_latched(
@@ -495,6 +520,9 @@ impl Plant {
                     self.thr_ready[h],
                 );
             }
+        }
+        if ready != self.thr_ready {
+            self.cut_extremes();
         }
         self.discrete_update_from(t, y, true, true);
     }

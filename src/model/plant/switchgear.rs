@@ -232,6 +232,8 @@ impl Plant {
     pub(super) fn discrete_update_from(&mut self, t: f64, y: &mut StateVec, use_kept: bool, keep_last: bool) {
         let (mut slot, mut have) = self.lend_slot(use_kept.then_some(&*y));
         let mut tripped_now = false;
+        // the discrete state changed here: the located extremes' arcs end at this sample
+        let mut cut = false;
         for pass in 0..8 {
             if keep_last {
                 // the key of this pass's evaluation, before its discrete consequences
@@ -245,28 +247,31 @@ impl Plant {
             if pass == 0 {
                 // The maneuver tracker first, at the state as it arrived (its steering
                 // set-point enters no quantity used below).
-                self.track(t, y, &e.out);
+                cut |= self.track(t, y, &e.out);
             }
             let m = e.meas;
-            let s = self.sample(t, &m);
-            self.quality.update(&self.params.quality, &s);
-            self.extremes.update(self.inputs.maneuver_start, t, m.live, &e.out, self.params.genset.f_rated_hz);
+            self.sample_extremes(t, &m, &e.out);
             let p = self.protect(t, &m);
             tripped_now |= p.tripped;
             let mut changed = p.changed;
             if self.topology(t, y) {
                 // the PMS's decisions below need the measurement of the new topology
+                cut = true;
                 continue;
             }
             changed |= self.pms_update(t, tripped_now);
             changed |= self.thruster_interlock(t, &m);
             self.log_limit(t, &m);
+            cut |= changed;
             if !changed {
                 if keep_last {
                     slot.keep();
                 }
                 break;
             }
+        }
+        if cut {
+            self.cut_extremes();
         }
         self.handoff.restore(slot);
     }
