@@ -39,13 +39,34 @@ pub fn paper_maneuver_observed(
     tol: Tolerances,
     dt_s: f64,
     setup: impl Fn(&mut Rkm<N_STATES>),
+    observe: impl FnMut(f64, &Plant, &StateVec, &Rkm<N_STATES>),
+) -> Result<Run, String> {
+    let mut params = Params::default();
+    params.plant.k_tr = k_tr;
+    run(params, tol, dt_s, setup, observe)
+}
+
+/// [`paper_maneuver`] with the electrical extremes only sampled (at the accepted steps,
+/// located events and communication points), not located between the samples
+/// (`quality.locate` false, docs/model.md §16b): for comparison with the located ones.
+pub fn paper_maneuver_sampled(k_tr: f64, tol: Tolerances, dt_s: f64, setup: impl Fn(&mut Rkm<N_STATES>)) -> Result<Run, String> {
+    let mut params = Params::default();
+    params.plant.k_tr = k_tr;
+    params.quality.locate = false;
+    run(params, tol, dt_s, setup, |_, _, _, _| {})
+}
+
+/// The maneuver with the plant's parameters `params`.
+fn run(
+    params: Params,
+    tol: Tolerances,
+    dt_s: f64,
+    setup: impl Fn(&mut Rkm<N_STATES>),
     mut observe: impl FnMut(f64, &Plant, &StateVec, &Rkm<N_STATES>),
 ) -> Result<Run, String> {
     if !(dt_s.is_finite() && dt_s > 0.0) {
         return Err(format!("communication step {dt_s} s must be finite and > 0"));
     }
-    let mut params = Params::default();
-    params.plant.k_tr = k_tr;
     let mut plant = Plant::new(params).map_err(|e| e.to_string())?;
     let mut y = plant.initial_state().map_err(|e| e.to_string())?;
     let tb = plant.bases().time();
