@@ -59,7 +59,11 @@ def test_class_voltage_dip_on_one_set(runs, md):
     u0 = 1.0 / abs(1 + 1j * x_dp * y)
     # E'_q can only sag further before the exciter acts: the dip is at least the instantaneous one
     assert 1.0 - u0 <= dip <= 0.15, dip
-    assert dip <= 1.0 - float(np.min(r["bus.U_pu"])) + 1e-9  # the FMU's extreme is at least the sampled one
+    # the FMU's extreme is at least the host's sampled one (it is located between the FMU's own
+    # samples, docs/model.md §16b), deeper only by the valley's curvature between the 0.01 s
+    # output samples (≈ ½|U''|Δ², measured 7.4e-6), never by an invented peak at the step
+    dip_sampled = 1.0 - float(np.min(r["bus.U_pu"]))
+    assert dip_sampled - 1e-9 <= dip <= dip_sampled + 1e-4, (dip, dip_sampled)
     # recovery from the step (t = 1 s) to the last sample outside ±3 %
     _, last_out = first_and_last_outside(r, "bus.U_pu", 1.0, 0.03, 1.0)
     assert last_out is not None and last_out - 1.0 <= 1.5, last_out
