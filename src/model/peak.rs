@@ -102,11 +102,11 @@ impl<const M: usize> Window<M> {
         }
         let any = self.n.iter().any(|&k| k > 0);
         if any && t == self.t[1] {
-            for i in 0..M {
-                if self.n[i] == 0 || x[i].to_bits() != self.v[1][i].to_bits() {
+            for (i, &xi) in x.iter().enumerate() {
+                if self.n[i] == 0 || xi.to_bits() != self.v[1][i].to_bits() {
                     // a new value at the same instant: a jump, the arc starts again from it
-                    let fin = x[i].is_finite();
-                    self.v[1][i] = if fin { x[i] } else { 0.0 };
+                    let fin = xi.is_finite();
+                    self.v[1][i] = if fin { xi } else { 0.0 };
                     self.n[i] = u8::from(fin);
                 }
             }
@@ -116,8 +116,7 @@ impl<const M: usize> Window<M> {
             // time went back: none of the samples kept belongs to this arc
             self.n = [0; M];
         }
-        for i in 0..M {
-            let xi = x[i];
+        for (i, &xi) in x.iter().enumerate() {
             if locate && self.n[i] == 2 && xi.is_finite() {
                 out[i] = vertex([self.t[0], self.t[1], t], [self.v[0][i], self.v[1][i], xi]).unwrap_or(f64::NAN);
             }
