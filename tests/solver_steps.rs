@@ -44,9 +44,9 @@ fn figures(run: &electric_ship::scenario::Run) -> [(&'static str, f64); 9] {
 /// completes it since the AVR's back-calculation anti-windup, docs/performance.md), both with
 /// its default step control (RKM: PI, ROS34PW2: the I law): goal 1e-4 relative on the track,
 /// the heading and the electrical extremes, the same events located. Measured: track and
-/// heading ≤ 7.6e-9, the electrical extremes ≤ 7.0e-5 (the highest set power, which the
-/// trackers sample at accepted steps and located events; 3.8e-5 against RKM with the I law,
-/// docs/performance.md §2).
+/// heading ≤ 7.6e-9, the electrical extremes ≤ 7.6e-6 (the highest set power; located
+/// between samples, docs/model.md §16b.1; 7.0e-5 while they were only sampled at accepted
+/// steps and located events, docs/performance.md).
 #[test]
 fn rosenbrock_against_rkm_on_the_paper_maneuver() {
     let tight = Tolerances { rtol: 1e-9, atol: 1e-11, ..Tolerances::default() };

@@ -4,8 +4,10 @@
 //!
 //! The tracker is discrete state, sampled by the plant at every accepted integrator step, at
 //! every located event and at every communication point (`Plant::discrete_update`), so a
-//! report built on it does not depend on how often the host samples the outputs (a step is at
-//! most `solver.h_max`; the quantities vary smoothly inside it). It starts at the first sample
+//! report built on it does not depend on how often the host samples the outputs; a smooth
+//! extreme between samples is located by the vertex of the parabola through the last three
+//! (`peak.rs`, with its guards), so it does not depend on where the integrator's steps fall
+//! either (to third order in the step). It starts at the first sample
 //! with `maneuver.start` true and then runs to the end; before that every extreme reads 0 and
 //! the start time −1. The frequency extremes count only while the bus is live (a dead bus has
 //! no frequency); the voltage counts always (0 after a blackout).

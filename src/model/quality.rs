@@ -19,8 +19,8 @@
 //! deviation leaves the band to the instant it re-enters. Both instants are located by the
 //! integrator (event functions [`band_g`]); the longest excursion of the run is reported, and
 //! one still open counts up to the present. The extremes are sampled at every accepted step and
-//! at every located event (a step is at most `solver.h_max`; the frequency and voltage vary
-//! smoothly inside it).
+//! at every located event, and a smooth extreme between samples is located by the vertex of
+//! the parabola through the last three (`peak.rs`, docs/model.md §16b; `Params::locate`).
 
 use super::io::{QualityOut, N_PROP};
 use super::error::ModelError;
