@@ -530,3 +530,5 @@ impl Plant {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod peak_tests;
