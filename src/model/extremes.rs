@@ -14,7 +14,7 @@
 
 use super::error::ModelError;
 use super::io::{Outputs, MAX_SETS, N_PROP, N_THR};
-use super::peak::Window;
+use super::peak::{Bounds, Window};
 
 /// The extremes as outputs (0 before `maneuver.start`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -71,16 +71,25 @@ fn max_in(a: &mut f64, v: f64) {
 /// frequency (NaN while the bus is dead).
 const M: usize = 2 * N_PROP + 2 * N_THR + 2 * MAX_SETS + 2;
 
+/// Offsets of the thrusters' and the sets' signals in [`signals`].
+const THR: usize = 2 * N_PROP;
+/// See [`THR`].
+const SETS: usize = THR + 2 * N_THR;
+
 /// The window's signals at one sample.
 fn signals(live: bool, out: &Outputs, f_rated_hz: f64) -> [f64; M] {
     let mut x = [0.0; M];
-    let per_unit = out.prop.iter().flat_map(|o| [o.i_pu, o.m_pu.abs()]);
-    let thr = out.thr.iter().flat_map(|o| [o.i_pu, o.m_pu.abs()]);
-    let sets = out.genset.iter().flat_map(|o| [o.i_pu, o.p_w]);
-    let f = if live { out.bus_f_hz / f_rated_hz } else { f64::NAN };
-    for (o, v) in x.iter_mut().zip(per_unit.chain(thr).chain(sets).chain([out.bus_u_pu, f])) {
-        *o = v;
+    for (j, o) in out.prop.iter().enumerate() {
+        (x[2 * j], x[2 * j + 1]) = (o.i_pu, o.m_pu.abs());
     }
+    for (h, o) in out.thr.iter().enumerate() {
+        (x[THR + 2 * h], x[THR + 2 * h + 1]) = (o.i_pu, o.m_pu.abs());
+    }
+    for (k, o) in out.genset.iter().enumerate() {
+        (x[SETS + 2 * k], x[SETS + 2 * k + 1]) = (o.i_pu, o.p_w);
+    }
+    x[M - 2] = out.bus_u_pu;
+    x[M - 1] = if live { out.bus_f_hz / f_rated_hz } else { f64::NAN };
     x
 }
 
@@ -98,9 +107,28 @@ impl Tracker {
             self.x = ExtremesOut { t_start: t, u_min_pu: out.bus_u_pu, u_max_pu: out.bus_u_pu, ..ExtremesOut::default() };
         }
         let x = signals(live, out, f_rated_hz);
-        let located = self.win.push(t, &x, locate);
         self.take(&x);
+        let reach = locate.then(|| self.bounds());
+        let located = self.win.push(t, &x, reach.as_ref());
         self.take(&located);
+    }
+
+    /// The extremes so far per signal of [`signals`] (the maxima; the voltage's and frequency's
+    /// minima too).
+    fn bounds(&self) -> Bounds<M> {
+        let x = &self.x;
+        let mut b = Bounds { hi: [f64::NAN; M], lo: [f64::NEG_INFINITY; M] };
+        for j in 0..N_PROP {
+            (b.hi[2 * j], b.hi[2 * j + 1]) = (x.prop_i_max_pu[j], x.prop_m_max_pu[j]);
+        }
+        for h in 0..N_THR {
+            (b.hi[THR + 2 * h], b.hi[THR + 2 * h + 1]) = (x.thr_i_max_pu[h], x.thr_m_max_pu[h]);
+        }
+        for k in 0..MAX_SETS {
+            (b.hi[SETS + 2 * k], b.hi[SETS + 2 * k + 1]) = (x.gen_i_max_pu[k], x.gen_p_max_w[k]);
+        }
+        (b.hi[M - 2], b.lo[M - 2], b.hi[M - 1], b.lo[M - 1]) = (x.u_max_pu, x.u_min_pu, x.f_max_pu, x.f_min_pu);
+        b
     }
 
     /// The plant's discrete state changed after the last sample: no located extreme spans it.
@@ -112,8 +140,6 @@ impl Tracker {
     /// [`signals`]; NaN takes no part).
     fn take(&mut self, a: &[f64; M]) {
         let x = &mut self.x;
-        const THR: usize = 2 * N_PROP;
-        const SETS: usize = THR + 2 * N_THR;
         for j in 0..N_PROP {
             max_in(&mut x.prop_i_max_pu[j], a[2 * j]);
             max_in(&mut x.prop_m_max_pu[j], a[2 * j + 1]);

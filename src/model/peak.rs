@@ -69,6 +69,16 @@ pub fn vertex(t: [f64; 3], v: [f64; 3]) -> Option<f64> {
     (lebesgue <= MAX_LEBESGUE && (value - v[1]).abs() <= spread && value.is_finite()).then_some(value)
 }
 
+/// A tracker's extremes so far, per signal: the highest (`hi`) and lowest (`lo`) value it
+/// tracks, −∞ / +∞ (or NaN) for a side it does not track.
+#[derive(Clone, Copy, Debug)]
+pub struct Bounds<const M: usize> {
+    /// The tracked maxima.
+    pub hi: [f64; M],
+    /// The tracked minima.
+    pub lo: [f64; M],
+}
+
 /// The last two samples of `M` signals taken at the same instants (see the module doc).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Window<const M: usize> {
@@ -92,9 +102,12 @@ impl<const M: usize> Window<M> {
     pub const LEN: usize = 2 + 3 * M;
 
     /// Takes the sample `x` (NaN where a signal is undefined now) at time `t` (s) and returns
-    /// each signal's located candidate (the vertex of its last three samples, NaN if none);
-    /// with `locate` false it keeps the samples alike but returns no candidate.
-    pub fn push(&mut self, t: f64, x: &[f64; M], locate: bool) -> [f64; M] {
+    /// each signal's located candidate (the vertex of its last three samples, NaN if none).
+    /// `reach`: the tracker's extremes so far, with this sample ([`Bounds`]): a fit is made
+    /// only where it could pass them (the vertex lies within the samples' spread of the middle
+    /// one, the sane-rise guard), so skipping the others changes no result; `None` keeps the
+    /// samples alike but locates nothing.
+    pub fn push(&mut self, t: f64, x: &[f64; M], reach: Option<&Bounds<M>>) -> [f64; M] {
         let mut out = [f64::NAN; M];
         if !t.is_finite() {
             self.n = [0; M];
@@ -117,10 +130,17 @@ impl<const M: usize> Window<M> {
             self.n = [0; M];
         }
         for (i, &xi) in x.iter().enumerate() {
-            if locate && self.n[i] == 2 && xi.is_finite() {
-                out[i] = vertex([self.t[0], self.t[1], t], [self.v[0][i], self.v[1][i], xi]).unwrap_or(f64::NAN);
-            }
             let fin = xi.is_finite();
+            let (v0, v1) = (self.v[0][i], self.v[1][i]);
+            if let Some(b) = reach.filter(|_| self.n[i] == 2 && fin) {
+                // the cheap tests first: most samples are no local extreme, or one far inside
+                let spread = (v1 - v0).abs().max((v1 - xi).abs());
+                let up = v1 > v0 && v1 > xi && v1 + spread > b.hi[i];
+                let down = v1 < v0 && v1 < xi && v1 - spread < b.lo[i];
+                if up || down {
+                    out[i] = vertex([self.t[0], self.t[1], t], [v0, v1, xi]).unwrap_or(f64::NAN);
+                }
+            }
             self.v[0][i] = self.v[1][i];
             self.v[1][i] = if fin { xi } else { 0.0 };
             self.n[i] = if fin { (self.n[i] + 1).min(2) } else { 0 };

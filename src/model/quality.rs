@@ -24,7 +24,7 @@
 
 use super::io::{QualityOut, N_PROP};
 use super::error::ModelError;
-use super::peak::Window;
+use super::peak::{Bounds, Window};
 
 /// Class limits and recovery bands (per unit of the ratings, times in s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -187,7 +187,7 @@ impl Tracker {
     pub fn update(&mut self, p: &Params, s: &Sample) {
         if !(s.t.is_finite() && s.u.is_finite() && s.f.is_finite()) {
             // no arc spans a non-finite sample
-            self.win.push(f64::NAN, &[f64::NAN; M], false);
+            self.win.push(f64::NAN, &[f64::NAN; M], None);
             return;
         }
         if !self.started {
@@ -201,8 +201,9 @@ impl Tracker {
             self.i_conv_max = s.i_conv.iter().fold(0.0, |a: f64, b| a.max(*b));
         }
         let x = signals(s);
-        let located = self.win.push(s.t, &x, p.locate);
         self.take(&x);
+        let reach = p.locate.then(|| self.bounds());
+        let located = self.win.push(s.t, &x, reach.as_ref());
         self.take(&located);
         if !s.live {
             self.blackout = true;
@@ -227,6 +228,15 @@ impl Tracker {
     /// The plant's discrete state changed after the last sample: no located extreme spans it.
     pub fn cut(&mut self) {
         self.win.cut();
+    }
+
+    /// The extremes so far per signal of [`signals`] (before the first live sample the
+    /// frequency's are not yet defined: no fit can span that sample anyway).
+    fn bounds(&self) -> Bounds<M> {
+        let mut b = Bounds { hi: [self.i_conv_max; M], lo: [f64::NEG_INFINITY; M] };
+        b.hi[..5].copy_from_slice(&[self.f_max, self.u_max, self.i_max, self.xi_max, self.p_max]);
+        (b.lo[0], b.lo[1], b.lo[4]) = (self.f_min, self.u_min, self.p_min);
+        b
     }
 
     /// The extremes with the values `a` (a sample or the located candidates, in the order of

@@ -1,5 +1,10 @@
 use super::*;
 
+/// Bounds that let every fit through (a test of the fits themselves).
+fn open<const M: usize>() -> Bounds<M> {
+    Bounds { hi: [f64::NEG_INFINITY; M], lo: [f64::INFINITY; M] }
+}
+
 /// max over [t0, t2] of |(t − t0)(t − t1)(t − t2)|, on a fine grid (the interpolation error's
 /// node polynomial).
 fn node_max(t: [f64; 3]) -> f64 {
@@ -23,7 +28,7 @@ fn a_smooth_peak_between_samples_is_located_within_the_parabolas_bound() {
         let mut triple = None;
         for (k, &t) in times.iter().enumerate() {
             let v = x(t);
-            let cand = win.push(t, &[v], true)[0];
+            let cand = win.push(t, &[v], Some(&open()))[0];
             sampled = if sign > 0.0 { v.max(sampled) } else { v.min(sampled) };
             located = if sign > 0.0 { v.max(located).max(cand) } else { v.min(located).min(cand) };
             if cand.is_finite() {
@@ -51,7 +56,7 @@ fn a_jump_invents_no_peak() {
     let mut win = Window::<1>::default();
     let mut located = 0.0f64;
     for (t, v) in [(0.0, 0.1), (1.0, 0.2), (2.0, 0.3), (2.0, 0.05), (3.0, 0.06), (4.0, 0.065)] {
-        located = located.max(v).max(win.push(t, &[v], true)[0]);
+        located = located.max(v).max(win.push(t, &[v], Some(&open()))[0]);
     }
     assert_eq!(located, 0.3, "the sampled maximum, nothing located");
     let naive = vertex([1.0, 2.0, 3.0], [0.2, 0.3, 0.06]).expect("the fit across the jump passes the other guards");
@@ -66,7 +71,7 @@ fn a_cut_at_a_kink_invents_no_peak() {
         let mut win = Window::<1>::default();
         let mut located = 0.0f64;
         for (t, v) in [(0.0, 0.0), (1.0, 0.1), (2.0, 0.2), (3.0, 0.0), (4.0, -0.2)] {
-            located = located.max(v).max(win.push(t, &[v], true)[0]);
+            located = located.max(v).max(win.push(t, &[v], Some(&open()))[0]);
             if cut && t == 2.0 {
                 win.cut();
             }
@@ -85,7 +90,7 @@ fn a_non_finite_value_restarts_the_arc() {
     let mut got = [false; 2];
     for t in [0.0, 1.0, 2.0, 3.0, 4.0] {
         let x = [peak(t), if t == 2.0 { f64::NAN } else { peak(t) }];
-        let cand = win.push(t, &x, true);
+        let cand = win.push(t, &x, Some(&open()));
         for i in 0..2 {
             got[i] |= cand[i].is_finite();
         }
@@ -106,21 +111,21 @@ fn the_fits_guards() {
     assert!(v.abs() < 1e-15, "a parabola is fitted exactly: {v}");
     let mut win = Window::<1>::default();
     for t in [0.0, 0.7] {
-        win.push(t, &[x(t)], true);
+        win.push(t, &[x(t)], Some(&open()));
     }
-    assert!(win.push(0.7, &[x(0.7)], true)[0].is_nan(), "a repeat");
-    assert_eq!(win.push(1.4, &[x(1.4)], true)[0], v, "the repeat did not count as a sample");
+    assert!(win.push(0.7, &[x(0.7)], Some(&open()))[0].is_nan(), "a repeat");
+    assert_eq!(win.push(1.4, &[x(1.4)], Some(&open()))[0], v, "the repeat did not count as a sample");
     let mut off = Window::<1>::default();
     for t in [0.0, 0.7, 1.4] {
-        assert!(off.push(t, &[x(t)], false)[0].is_nan());
+        assert!(off.push(t, &[x(t)], None)[0].is_nan());
     }
 }
 
 #[test]
 fn round_trip_and_invalid_state() {
     let mut win = Window::<3>::default();
-    win.push(0.0, &[1.0, 2.0, f64::NAN], true);
-    win.push(0.5, &[1.5, 2.5, 3.0], true);
+    win.push(0.0, &[1.0, 2.0, f64::NAN], Some(&open()));
+    win.push(0.5, &[1.5, 2.5, 3.0], Some(&open()));
     let mut a = vec![0.0; Window::<3>::LEN];
     win.to_array(&mut a);
     assert_eq!(Window::<3>::from_array(&a, "test").unwrap(), win);
@@ -133,4 +138,27 @@ fn round_trip_and_invalid_state() {
     bad[0] = f64::NAN;
     assert!(Window::<3>::from_array(&bad, "test").is_err());
     assert!(Window::<3>::from_array(&a[1..], "test").is_err());
+}
+
+/// A fit is made only where it could pass the tracker's extremes: a peak below the tracked
+/// maximum by more than the samples' spread is not fitted (no result changes: the vertex lies
+/// within that spread), one that could pass it is; a minimum only where the minimum is tracked.
+#[test]
+fn fits_only_where_they_could_pass_the_extremes() {
+    let x = |t: f64| 1.0 - (t - 0.9) * (t - 0.9);
+    let run = |hi: f64, lo: f64| {
+        let mut win = Window::<1>::default();
+        let b = Bounds { hi: [hi], lo: [lo] };
+        [0.0, 0.7, 1.4].map(|t| win.push(t, &[x(t)], Some(&b))[0])[2]
+    };
+    // samples 0.19, 0.96, 0.75: spread 0.77, vertex 1 at t = 0.9
+    assert!((run(0.96, f64::INFINITY) - 1.0).abs() < 1e-12, "could pass the sampled maximum");
+    assert!((run(1.5, f64::INFINITY) - 1.0).abs() < 1e-12, "within the spread of it");
+    assert!(run(1.74, f64::INFINITY).is_nan(), "0.96 + 0.77 < 1.74: not fitted");
+    assert!(run(f64::NAN, f64::INFINITY).is_nan(), "an untracked side");
+    let y = |t: f64| -x(t);
+    let mut win = Window::<1>::default();
+    let b = Bounds { hi: [f64::INFINITY], lo: [-0.96] };
+    let got = [0.0, 0.7, 1.4].map(|t| win.push(t, &[y(t)], Some(&b))[0])[2];
+    assert!((got + 1.0).abs() < 1e-12, "a minimum: {got}");
 }
