@@ -52,9 +52,7 @@
 //! All work arrays (the five stages, the stage argument, the result, the error, the state at
 //! an event, the event-function values) have fixed sizes: nothing is allocated per step.
 
-use super::fdpattern::{KnownPattern, WithPattern};
 use super::rosenbrock;
-use std::cell::{Cell, RefCell};
 use nalgebra::{Const, DimMin};
 use super::{Method, System, MAX_EVENTS};
 
@@ -96,10 +94,8 @@ where
     max_steps: u64,
     /// The stepping method (RKM, the default, or the stiff option).
     method: Method,
-    /// The stiff option's kept Jacobian and stages.
+    /// The stiff option's kept Jacobian, its refresh policy and stages.
     ros: rosenbrock::Work<N>,
-    /// The stiff option's known Jacobian pattern ([`fdpattern`]).
-    pattern: KnownPattern<N>,
     /// Step-size proposal for the next step (system time unit); `None` before the first call.
     h: Option<f64>,
     /// Error norm of the last accepted step (floored at 1e-4), the memory of the PI control.
@@ -132,7 +128,6 @@ where
             max_steps: DEFAULT_MAX_STEPS,
             method: Method::Rkm,
             ros: rosenbrock::Work::default(),
-            pattern: KnownPattern::default(),
             h: None,
             err_prev: ERR_PREV_MIN,
             beta: PI_BETA,
@@ -167,7 +162,6 @@ where
         self.err_prev = ERR_PREV_MIN;
         self.stats = Stats::default();
         self.ros.invalidate();
-        self.pattern.due();
     }
 
     /// Whether the PI step control is on (by default with RKM, off with ROS34PW2).
@@ -181,22 +175,17 @@ where
     }
 
     /// Words of [`Rkm::stiff_state`].
-    pub const STIFF_WORDS: usize = rosenbrock::Work::<N>::WORDS + KnownPattern::<N>::WORDS;
+    pub const STIFF_WORDS: usize = rosenbrock::Work::<N>::WORDS;
 
-    /// The stiff method's carried state: its kept Jacobian ([`rosenbrock::Work::save`]), then
-    /// the known pattern ([`KnownPattern::save`]); [`Rkm::STIFF_WORDS`] words.
+    /// The stiff method's carried state ([`rosenbrock::Work::save`]: its kept Jacobian and
+    /// the refresh policy's state); [`Rkm::STIFF_WORDS`] words.
     pub fn stiff_state(&self) -> Vec<f64> {
-        let mut w = self.ros.save();
-        w.extend(self.pattern.save());
-        w
+        self.ros.save()
     }
 
-    /// Restores [`Rkm::stiff_state`] (or the kept Jacobian alone, as saved before the pattern
-    /// was carried: the next refresh is then a full one).
+    /// Restores [`Rkm::stiff_state`].
     pub fn set_stiff_state(&mut self, words: &[f64]) -> Result<(), String> {
-        let n = rosenbrock::Work::<N>::WORDS.min(words.len());
-        self.ros.restore(&words[..n])?;
-        self.pattern.restore(&words[n..])
+        self.ros.restore(words)
     }
 
     /// The stepping method in use.
@@ -211,7 +200,6 @@ where
         self.method = method;
         self.set_pi_control(method.default_pi_control());
         self.ros.invalidate();
-        self.pattern.due();
     }
 
     /// The PI controller's memory: the error norm of the last accepted step (≥ 1e-4; 1e-4
@@ -408,9 +396,6 @@ where
                     st.n_accepted += 1;
                     st.h_last = h_acc;
                     self.ros.accepted(event);
-                    if event {
-                        self.pattern.due();
-                    }
                     self.h = Some(h_prop);
                     rejected = false;
                     if event {
@@ -475,17 +460,9 @@ where
     ) -> Result<Trial, SolverError> {
         if self.method == Method::Rosenbrock {
             let (f0, rest) = self.k.split_at_mut(1);
-            let with = WithPattern {
-                sys,
-                t,
-                y,
-                f0: &f0[0],
-                pattern: RefCell::new(&mut self.pattern),
-                n_rhs: Cell::new(0),
-            };
             let r = rosenbrock::step(
                 &mut self.ros,
-                &with,
+                sys,
                 t,
                 y,
                 &f0[0],
@@ -496,8 +473,6 @@ where
                 &mut rest[0],
                 n_rhs,
             );
-            // the Jacobian's evaluations, counted by the wrapper
-            *n_rhs += with.n_rhs.get();
             return match r.map_err(|(t, message)| SolverError::Model { t, message })? {
                 Some(index) => Ok(Trial::NonFinite(index)),
                 None => Ok(self.error_norm(y)),

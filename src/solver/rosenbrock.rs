@@ -28,7 +28,7 @@
 #![allow(clippy::excessive_precision)] // the digits as published
 #![allow(clippy::needless_range_loop)] // stage and component indices, as the formulas write them
 
-use super::fdjac::jacobian_grouped;
+use super::fdpattern::KnownPattern;
 use super::ros_stages::{stage_argument, stage_rhs};
 pub use super::fdjac::jacobian_fd;
 use super::wmatrix::Sparse;
@@ -174,6 +174,8 @@ where
     lu: Factors<N>,
     /// The step size of `lu`.
     lu_h: f64,
+    /// The known pattern by which refreshes are grouped ([`KnownPattern`]).
+    pattern: KnownPattern<N>,
 }
 
 /// The factors of `I − hγJ` held by [`Work`].
@@ -213,18 +215,19 @@ where
             sparse: None,
             lu: Factors::None,
             lu_h: 0.0,
+            pattern: KnownPattern::default(),
         }
     }
 }
 
-/// Equal carried state (the Jacobian, `f_t`, its flag and age); the LU cache and the stage
-/// scratch do not count.
+/// Equal carried state (the Jacobian, `f_t`, its flag and age, the known pattern); the LU
+/// cache and the stage scratch do not count.
 impl<const N: usize> PartialEq for Work<N>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     fn eq(&self, o: &Self) -> bool {
-        self.jac == o.jac && self.f_t == o.f_t && self.valid == o.valid && self.age == o.age
+        self.jac == o.jac && self.f_t == o.f_t && self.valid == o.valid && self.age == o.age && self.pattern == o.pattern
     }
 }
 
@@ -235,6 +238,9 @@ where
     /// After an accepted step (`event`: a located event changed the system's discrete state).
     pub fn accepted(&mut self, event: bool) {
         self.age = if event { JAC_MAX_AGE } else { self.age.saturating_add(1) };
+        if event {
+            self.pattern.due();
+        }
         if self.age >= JAC_MAX_AGE {
             self.valid = false;
         }
@@ -293,34 +299,22 @@ where
         }
     }
 
-    /// Forgets the Jacobian (a jump of the state or a new start).
+    /// Forgets the Jacobian (a jump of the state, a new start, a change of method): the
+    /// next refresh is a full estimate.
     pub fn invalidate(&mut self) {
         self.valid = false;
         self.age = JAC_MAX_AGE;
+        self.pattern.due();
     }
 
-    /// The kept Jacobian's pattern (row `i`'s non-zero columns as bits), `None` for `N` > 64.
-    fn pattern(&self) -> Option<[u64; N]> {
-        Sparse::<N>::supported().then(|| {
-            let mut rows = [0u64; N];
-            for (i, r) in rows.iter_mut().enumerate() {
-                for j in 0..N {
-                    if self.jac[(i, j)] != 0.0 {
-                        *r |= 1 << j;
-                    }
-                }
-            }
-            rows
-        })
-    }
-
-    /// Number of words of [`Work::save`]: the flag, the age, the factored step, `f_t` and
-    /// the Jacobian.
-    pub const WORDS: usize = 3 + N + N * N;
+    /// Number of words of [`Work::save`]: the flag, the age, the factored step, `f_t`, the
+    /// Jacobian and the known pattern.
+    pub const WORDS: usize = 3 + N + N * N + KnownPattern::<N>::WORDS;
 
     /// The carried part (the kept Jacobian decides the next steps, so a restored FMU state
-    /// must have it to continue bit-identically): `[valid, age, h_lu, f_t…, jac row-major…]`
-    /// (`h_lu` the step of the cached LU factors, 0 if none).
+    /// must have it to continue bit-identically): `[valid, age, h_lu, f_t…, jac row-major…,
+    /// pattern…]` (`h_lu` the step of the cached LU factors, 0 if none; the pattern as
+    /// [`KnownPattern::save`]).
     pub fn save(&self) -> Vec<f64> {
         let mut out = Vec::with_capacity(Self::WORDS);
         out.push(f64::from(u8::from(self.valid)));
@@ -332,12 +326,14 @@ where
                 out.push(self.jac[(i, j)]);
             }
         }
+        out.extend(self.pattern.save());
         out
     }
 
     /// Restores what [`Work::save`] wrote (and refactors the cached LU for `h_lu`); refuses
     /// a flag other than 0 or 1, an age that is not a whole number below 2³², a negative or
-    /// non-finite `h_lu` and non-finite entries of a valid Jacobian.
+    /// non-finite `h_lu`, non-finite entries of a valid Jacobian and an invalid pattern
+    /// ([`KnownPattern::restore`]).
     pub fn restore(&mut self, w: &[f64]) -> Result<(), String> {
         if w.len() != Self::WORDS {
             return Err(format!("stiff solver state: {} words, expected {}", w.len(), Self::WORDS));
@@ -355,9 +351,13 @@ where
         if !(h_lu.is_finite() && h_lu >= 0.0) {
             return Err(format!("stiff solver state: invalid factored step {h_lu}"));
         }
-        if valid && w[3..].iter().any(|x| !x.is_finite()) {
+        let jac_end = 3 + N + N * N;
+        if valid && w[3..jac_end].iter().any(|x| !x.is_finite()) {
             return Err("stiff solver state: non-finite Jacobian entry".to_string());
         }
+        let mut pattern = KnownPattern::default();
+        pattern.restore(&w[jac_end..])?;
+        self.pattern = pattern;
         self.valid = valid;
         self.age = age as u32;
         self.f_t.copy_from_slice(&w[3..3 + N]);
@@ -374,11 +374,9 @@ where
     }
 }
 
-/// Forms the Jacobian at `(t, y)` if the kept one is not valid: the system's own, or a
-/// forward difference, by the column groups of the kept one's pattern
-/// ([`jacobian_grouped`]) after a rejected step, column by column ([`jacobian_fd`]) when
-/// the kept one is older than [`JAC_MAX_AGE`] steps, after an event or a reset (`age` set
-/// to [`JAC_MAX_AGE`]), when there is none, or when the grouped estimate finds a new entry.
+/// Forms the Jacobian at `(t, y)` if the kept one is not valid ([`Work`] decides when):
+/// the system's own, or a forward difference by the known pattern's column groups or
+/// column by column ([`KnownPattern::estimate`] decides which).
 fn ensure_jacobian<S: System<N>, const N: usize>(
     w: &mut Work<N>,
     sys: &S,
@@ -395,13 +393,7 @@ where
     }
     let mut jac = [[0.0; N]; N];
     if !sys.jacobian(t, y, &mut jac)? {
-        let rows = w.pattern();
-        let grouped = w.age < JAC_MAX_AGE
-            && rows.is_some_and(|r| r.iter().any(|&m| m != 0))
-            && jacobian_grouped(sys, t, y, f0, &rows.unwrap_or([0; N]), &mut jac, &mut w.f_t, n_rhs)?;
-        if !grouped {
-            jacobian_fd(sys, t, y, f0, &mut jac, &mut w.f_t, n_rhs)?;
-        }
+        w.pattern.estimate(sys, t, y, f0, &mut jac, &mut w.f_t, n_rhs)?;
     } else {
         w.f_t = [0.0; N];
     }
