@@ -26,7 +26,8 @@
 //! tracker and the extremes since `maneuver.start`, N_DISCRETE × f64; version 3 added the
 //! switchgear and the quality tracker; version 4 the extremes, the checksum, the PI step
 //! control's memory and the stiff method's kept Jacobian in the solver's carried state;
-//! version 5 the stiff method's known Jacobian pattern after it).
+//! version 5 the stiff method's known Jacobian pattern after it; version 6 the pattern
+//! inside the stiff method's state, without its autonomy flag).
 //! Outputs are not stored: they are recomputed from the state. The plant's derived
 //! quantities are rebuilt from the parameters. A change of this layout bumps
 //! [`FORMAT_VERSION`], which changes the GUID (version 4 added the checksum, together with the extremes).
@@ -47,7 +48,7 @@ use super::types::Status;
 use super::variables::{Access, Data, Value, VARIABLES};
 
 /// Version of the serialized layout (enters the GUID).
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 /// First bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"ESHIPFMU";
 /// Header length in bytes.
@@ -111,9 +112,10 @@ pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
 }
 
 /// The solver's carried state: its step-size proposal (u8 flag: 1 = defined, then f64), the
-/// PI step control's memory (f64, the last accepted error norm) and the stiff method's kept
-/// Jacobian (`rosenbrock::Work::save`: flag, age, f_t, the N × N matrix; N² + N + 3 f64), then
-/// its known Jacobian pattern (`fdpattern::KnownPattern::save`: N row masks, 3 flags/counter).
+/// PI step control's memory (f64, the last accepted error norm) and the stiff method's
+/// state (`rosenbrock::Work::save`: flag, age, factored step, f_t, the N × N Jacobian, then
+/// its known pattern, `fdpattern::KnownPattern::save`: N row masks, a flag and a counter;
+/// N² + 2N + 5 f64).
 /// Its tolerances are parameters (already stored); its counters are diagnostics only and
 /// start again from zero; its stage buffers are scratch, recomputed by every call.
 fn write_solver(s: &Rkm<N_STATES>, out: &mut Vec<u8>) {

@@ -14,16 +14,27 @@
 //! y1 = y + Σ b_i k_i,   err = Σ (b_i − b̂_i) k_i,   γ_i = γ + Σ_{j<i} γ_ij
 //! ```
 //!
-//! One LU factorisation of `I − hγJ` whenever `J` or `h` changes (a step within 1e-9
-//! relative of the factored one reuses the factors): sparse, on the kept Jacobian's own
-//! pattern ([`Sparse`]), or dense with partial pivoting (nalgebra, fixed size, on
-//! the stack) when the sparse factors would grow; the stages in the variables of
-//! [`Transformed`] (no product with `J`); three new right-hand sides per step (the first
-//! stage uses `f(t, y)`, which the caller has). The Jacobian is the system's own
-//! ([`System::jacobian`]) or a forward difference ([`jacobian_fd`], N + 1 right-hand sides
-//! with `f_t`; after a rejected step by column groups, [`jacobian_grouped`]); it is kept while
-//! the steps succeed and refreshed after [`JAC_MAX_AGE`] accepted steps, after a rejected step
-//! and after an event (see [`Work`]). Nothing is allocated per step.
+//! **The W matrix.** One LU factorisation of `I − h'γJ` serves every step `h` with `h/h'`
+//! in `[1/`[`LU_WINDOW`]`, LU_WINDOW]` (1.15): a W-method keeps its order with any W, here
+//! `W = (h'/h)·J`, whose stiff modes are still damped (|R(hλ)| ≤ 0.27 for hλ ≤ −27 across the
+//! window, against 0.08 with W = J; docs/performance.md §2e). Under the I law the step changes
+//! at almost every step, so this cuts the factorisations by three quarters (1 s
+//! communication step: 1,205 → 276) for more rejected steps (53 → 67). The factors
+//! are sparse, on the kept Jacobian's own pattern ([`Sparse`]), or dense with partial
+//! pivoting (nalgebra, fixed size, on the stack) when the sparse factors would grow; the
+//! stages in the variables of [`Transformed`] (no product with `J`); three new right-hand
+//! sides per step (the first stage uses `f(t, y)`, which the caller has).
+//!
+//! **The Jacobian policy**, one, owned by [`Work`]: the Jacobian is the system's own
+//! ([`System::jacobian`]) or a forward difference, by the column groups of the known
+//! pattern or column by column ([`KnownPattern`] decides which: full at the first refresh,
+//! after an event, a reset or a change of method, every 8th refresh and when a new entry
+//! shows); it is kept while the steps succeed and refreshed after [`JAC_MAX_AGE`] accepted
+//! steps, after every rejected step whose Jacobian was formed before it (measured: skipping
+//! that refresh, or skipping it when the error ratio says the step was merely too long,
+//! costs more steps than it saves), and after an event. The kept Jacobian, its age, the
+//! factored step and the pattern are the carried state ([`Work::save`]). Nothing is
+//! allocated per step.
 
 #![allow(clippy::excessive_precision)] // the digits as published
 #![allow(clippy::needless_range_loop)] // stage and component indices, as the formulas write them
@@ -61,9 +72,13 @@ pub const B: [f64; 4] = [2.421_238_070_609_534_6e-1, -1.223_250_583_904_514_7, 1
 pub const B_HAT: [f64; 4] = [3.781_090_314_581_936_9e-1, -9.604_229_221_242_317_8e-2, 0.5, 2.179_332_607_542_295_0e-1];
 /// Error-control exponent 1/(q+1), q = 2 the embedded order.
 pub const EXPONENT: f64 = 1.0 / 3.0;
-/// Relative difference of step sizes within which the LU factors are reused.
-pub const LU_REUSE: f64 = 1e-9;
-/// Accepted steps after which the Jacobian is refreshed even if all went well.
+/// The LU factors of `I − h'γJ` serve every step `h` with `h/h'` in `[1/LU_WINDOW,
+/// LU_WINDOW]` (the method then uses `W = (h'/h)·J`; docs/performance.md §2e: 1.05–1.2
+/// measured alike, 1.15 the fewest instructions with the fewest added rejections; 2 and 3
+/// cost rejected steps).
+pub const LU_WINDOW: f64 = 1.15;
+/// Accepted steps after which the Jacobian is refreshed even if all went well (measured in
+/// docs/performance.md §2e: 30–70 and 200–400 cost more instructions).
 pub const JAC_MAX_AGE: u32 = 100;
 
 /// The tableau in the variables `u_i = Σ_{j≤i} γ_ij k_j` (`γ_ii = γ`; Γ = (γ_ij), `k = Γ⁻¹u`),
@@ -424,10 +439,9 @@ where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     ensure_jacobian(w, sys, t, y, f0, n_rhs).map_err(|m| (t, m))?;
-    // A step within 1e-9 relative of the factored one reuses its factors: a W-method keeps
-    // its order with any W, here W = (h_lu/h)·J (the communication step's last sub-step
-    // differs from the previous one by round-off only).
-    if !w.lu.is_some() || (w.lu_h - h).abs() > LU_REUSE * h {
+    // A step within the window of the factored one reuses its factors: a W-method keeps
+    // its order with any W, here W = (h_lu/h)·J.
+    if !w.lu.is_some() || h > LU_WINDOW * w.lu_h || h * LU_WINDOW < w.lu_h {
         w.factor(h);
     }
     let hg = h * GAMMA;
@@ -462,143 +476,4 @@ where
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::solver::{Method, Rkm, Tolerances};
-
-    /// `y' = f(t, y)` given by a closure, with optional event `g(y) = y_0 − level`.
-    struct Ode<F: Fn(f64, &[f64; 2], &mut [f64; 2])> {
-        f: F,
-        level: Option<f64>,
-        hits: Vec<f64>,
-    }
-
-    impl<F: Fn(f64, &[f64; 2], &mut [f64; 2])> System<2> for Ode<F> {
-        fn rhs(&self, t: f64, y: &[f64; 2], d: &mut [f64; 2]) -> Result<(), String> {
-            (self.f)(t, y, d);
-            Ok(())
-        }
-        fn n_events(&self) -> usize {
-            usize::from(self.level.is_some())
-        }
-        fn events(&self, _t: f64, y: &[f64; 2], g: &mut [f64]) {
-            g[0] = y[0] - self.level.unwrap_or(0.0);
-        }
-        fn on_event(&mut self, t: f64, _y: &mut [f64; 2], _index: usize) {
-            self.hits.push(t);
-        }
-    }
-
-    fn ode<F: Fn(f64, &[f64; 2], &mut [f64; 2])>(f: F) -> Ode<F> {
-        Ode { f, level: None, hits: Vec::new() }
-    }
-
-    fn rosenbrock(tol: Tolerances) -> Rkm<2> {
-        let mut r = Rkm::new(tol);
-        r.set_method(Method::Rosenbrock);
-        r
-    }
-
-    #[test]
-    fn third_order_convergence_with_a_kept_jacobian() {
-        // y0' = y0 cos t (non-autonomous: f_t matters), y1' = −y1²; exact exp(sin t), 1/(1+t).
-        // The Jacobian formed at t = 0 is kept for all fixed steps: a W-method keeps its
-        // order with any W.
-        let sys = ode(|t, y, d| {
-            d[0] = y[0] * t.cos();
-            d[1] = -y[1] * y[1];
-        });
-        let t_end = 2.0_f64;
-        let mut errors = [0.0; 4];
-        for (m, e) in errors.iter_mut().enumerate() {
-            let mut r = rosenbrock(Tolerances::default());
-            let n = 10 * (1 << m);
-            let h = t_end / n as f64;
-            let mut y = [1.0, 1.0];
-            let (mut y1, mut err) = ([0.0; 2], [0.0; 2]);
-            for k in 0..n {
-                r.step_fixed(&sys, k as f64 * h, &y, h, &mut y1, &mut err).unwrap();
-                y = y1;
-            }
-            *e = (y[0] - t_end.sin().exp()).abs().max((y[1] - 1.0 / (1.0 + t_end)).abs());
-        }
-        for m in 1..4 {
-            let order = (errors[m - 1] / errors[m]).log2();
-            assert!((2.7..=3.4).contains(&order), "observed order {order} (errors {errors:?})");
-        }
-    }
-
-    #[test]
-    fn stiff_mode_does_not_bound_the_step() {
-        // y0' = −1e4 (y0 − cos t) − sin t: y0 = cos t after the transient; the explicit
-        // method's step would be held at ≈ 3.5e-4 s (28,000 steps over 10 s).
-        let mut sys = ode(|t, y, d| {
-            d[0] = -1e4 * (y[0] - t.cos()) - t.sin();
-            d[1] = 0.0;
-        });
-        let mut r = rosenbrock(Tolerances { rtol: 1e-6, atol: 1e-8, h_min: 1e-12, h_max: 1.0 });
-        let (mut t, mut y) = (0.0, [2.0, 0.0]);
-        r.integrate(&mut sys, &mut t, &mut y, 10.0).unwrap();
-        let st = r.stats();
-        assert!((y[0] - 10f64.cos()).abs() < 1e-5, "y0 = {} vs {}", y[0], 10f64.cos());
-        assert!(st.n_accepted < 1000, "{}", st.summary());
-    }
-
-    #[test]
-    fn events_are_located() {
-        // y0' = 1 from 0: crosses 0.55 at t = 0.55; communication steps of 0.1 s.
-        let mut sys = ode(|_t, _y, d| {
-            d[0] = 1.0;
-            d[1] = 0.0;
-        });
-        sys.level = Some(0.55);
-        let mut r = rosenbrock(Tolerances::default());
-        let (mut t, mut y) = (0.0, [0.0, 0.0]);
-        for k in 1..=10 {
-            r.integrate(&mut sys, &mut t, &mut y, k as f64 * 0.1).unwrap();
-        }
-        assert_eq!(sys.hits.len(), 1, "{:?}", sys.hits);
-        assert!((sys.hits[0] - 0.55).abs() < 1e-8, "event at {}", sys.hits[0]);
-        assert!((y[0] - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn carried_jacobian_round_trips_and_bad_words_are_refused() {
-        let mut w = Work::<2> { valid: true, age: 7, f_t: [0.5, -1.0], ..Work::default() };
-        w.jac = SMatrix::from_fn(|i, j| (3 * i + j) as f64 - 2.5);
-        let words = w.save();
-        assert_eq!(words.len(), Work::<2>::WORDS);
-        let mut back = Work::<2>::default();
-        back.restore(&words).unwrap();
-        assert_eq!(back, w);
-        for (k, bad) in [(0, 0.5), (1, -1.0), (1, 2.5), (2, -0.1), (2, f64::INFINITY), (3, f64::NAN)] {
-            let mut broken = words.clone();
-            broken[k] = bad;
-            assert!(Work::<2>::default().restore(&broken).is_err(), "word {k} = {bad}");
-        }
-        assert!(Work::<2>::default().restore(&words[1..]).is_err());
-    }
-
-    #[test]
-    fn tableau_is_consistent_and_stiffly_accurate() {
-        assert!((B.iter().sum::<f64>() - 1.0).abs() < 1e-14);
-        assert!((B_HAT.iter().sum::<f64>() - 1.0).abs() < 1e-14);
-        // stiffly accurate: b_j = a_4j + γ_4j (j < 4), b_4 = γ
-        for j in 0..3 {
-            assert!((B[j] - (A[3][j] + G[3][j])).abs() < 1e-14, "b_{j}");
-        }
-        assert_eq!(B[3], GAMMA);
-        // order 2 and 3 conditions of a W-method with W = J (Hairer–Wanner II, Table IV.7.1),
-        // with β_ij = α_ij + γ_ij, β_i = Σ_j β_ij.
-        let beta = |i: usize| (0..i).map(|j| A[i][j] + G[i][j]).sum::<f64>();
-        let o2: f64 = (0..4).map(|i| B[i] * beta(i)).sum();
-        assert!((o2 - (0.5 - GAMMA)).abs() < 1e-12, "order 2: {o2}");
-        let o3a: f64 = (0..4).map(|i| B[i] * alpha(i) * alpha(i)).sum();
-        assert!((o3a - 1.0 / 3.0).abs() < 1e-12, "order 3 (α²): {o3a}");
-        let o3b: f64 = (0..4)
-            .map(|i| B[i] * (0..i).map(|j| (A[i][j] + G[i][j]) * beta(j)).sum::<f64>())
-            .sum();
-        let want = 1.0 / 6.0 - GAMMA + GAMMA * GAMMA;
-        assert!((o3b - want).abs() < 1e-12, "order 3 (ββ): {o3b} vs {want}");
-    }
-}
+mod tests;
