@@ -44,9 +44,10 @@ fn figures(run: &electric_ship::scenario::Run) -> [(&'static str, f64); 9] {
 /// completes it since the AVR's back-calculation anti-windup, docs/performance.md), both with
 /// its default step control (RKM: PI, ROS34PW2: the I law): goal 1e-4 relative on the track,
 /// the heading and the electrical extremes, the same events located. Measured: track and
-/// heading ≤ 7.6e-9, the electrical extremes ≤ 7.0e-5 (the highest set power, which the
-/// trackers sample at accepted steps and located events; 3.8e-5 against RKM with the I law,
-/// docs/performance.md §2).
+/// heading ≤ 6.6e-9, the electrical extremes ≤ 4.1e-5 (the highest set power, which the
+/// trackers sample at accepted steps and located events; 7.0e-5 before the LU window of
+/// docs/performance.md §2e, 4.1e-5 to 9.8e-5 across the windows measured there: the sampled
+/// peak moves with the step sequence).
 #[test]
 fn rosenbrock_against_rkm_on_the_paper_maneuver() {
     let tight = Tolerances { rtol: 1e-9, atol: 1e-11, ..Tolerances::default() };
