@@ -6,15 +6,16 @@
 //! J. Inst. Maths Applics 13 (1974) 117–119): two columns whose non-zero rows are disjoint
 //! can be perturbed together, each row's change then belongs to the one column of the group
 //! that has an entry in that row. The groups are formed greedily in column order (a column
-//! joins the first group it does not conflict with). The pattern is the kept Jacobian's own
-//! (its exactly non-zero entries). A row that changes although no column of the group has
+//! joins the first group it does not conflict with). The pattern is the method's known one
+//! ([`fdpattern`](super::fdpattern): the union of the full estimates' exactly non-zero
+//! entries). A row that changes although no column of the group has
 //! an entry in it reveals a new entry: the grouped estimate is abandoned (`Ok(false)`) and
 //! the caller forms the full one. A new entry in a row that the group does cover cannot be
 //! told apart and is added to that row's entry: the estimate is then wrong in that entry,
 //! as a kept Jacobian is wrong in every entry that changed since it was formed; the stiff
 //! method is a W-method (its order holds with any matrix) and forms a full Jacobian at
-//! least every `JAC_MAX_AGE` accepted steps and after every event, which bounds how long
-//! such an entry can go unseen.
+//! least every 8th refresh and after every event, which bounds how long such an entry can
+//! go unseen.
 
 #![allow(clippy::needless_range_loop)] // row and column indices, as the formulas write them
 
