@@ -52,18 +52,14 @@ impl<const N: usize> KnownPattern<N> {
         self.full_due = true;
     }
 
-    /// The forward-difference Jacobian and `f_t` at `(t, y)` with `f0 = f(t, y)`: grouped
-    /// by the known pattern or column by column (module documentation). Right-hand sides
-    /// are counted in `n_rhs`.
-    #[allow(clippy::too_many_arguments)]
+    /// The forward-difference Jacobian and `f_t` at the point `(t, y, f(t, y))`: grouped by
+    /// the known pattern or column by column (module documentation). Right-hand sides are
+    /// counted in `n_rhs`.
     pub fn estimate<S: System<N>>(
         &mut self,
         sys: &S,
-        t: f64,
-        y: &[f64; N],
-        f0: &[f64; N],
-        jac: &mut [[f64; N]; N],
-        f_t: &mut [f64; N],
+        (t, y, f0): (f64, &[f64; N], &[f64; N]),
+        (jac, f_t): (&mut [[f64; N]; N], &mut [f64; N]),
         n_rhs: &mut u64,
     ) -> Result<(), String> {
         time_derivative(sys, t, y, f0, f_t, n_rhs)?;
@@ -140,7 +136,7 @@ mod tests {
     fn refresh(sys: &Four, p: &mut KnownPattern<4>, y: &[f64; 4]) -> ([[f64; 4]; 4], [f64; 4], u64) {
         let (mut f0, mut jac, mut f_t, mut n) = ([0.0; 4], [[0.0; 4]; 4], [0.0; 4], 0);
         sys.rhs(0.5, y, &mut f0).unwrap();
-        p.estimate(sys, 0.5, y, &f0, &mut jac, &mut f_t, &mut n).unwrap();
+        p.estimate(sys, (0.5, y, &f0), (&mut jac, &mut f_t), &mut n).unwrap();
         (jac, f_t, n)
     }
 

@@ -408,7 +408,7 @@ where
     }
     let mut jac = [[0.0; N]; N];
     if !sys.jacobian(t, y, &mut jac)? {
-        w.pattern.estimate(sys, t, y, f0, &mut jac, &mut w.f_t, n_rhs)?;
+        w.pattern.estimate(sys, (t, y, f0), (&mut jac, &mut w.f_t), n_rhs)?;
     } else {
         w.f_t = [0.0; N];
     }

@@ -36,15 +36,32 @@ fn rosenbrock(tol: Tolerances) -> Rkm<2> {
     r
 }
 
-#[test]
-fn third_order_convergence_with_a_kept_jacobian() {
-    // y0' = y0 cos t (non-autonomous: f_t matters), y1' = −y1²; exact exp(sin t), 1/(1+t).
-    // The Jacobian formed at t = 0 is kept for all fixed steps: a W-method keeps its
-    // order with any W.
-    let sys = ode(|t, y, d| {
+/// y0' = y0 cos t (non-autonomous: f_t matters), y1' = −y1²; exact exp(sin t), 1/(1+t).
+fn smooth_ode() -> Ode<impl Fn(f64, &[f64; 2], &mut [f64; 2])> {
+    ode(|t, y, d| {
         d[0] = y[0] * t.cos();
         d[1] = -y[1] * y[1];
-    });
+    })
+}
+
+/// The error of `y` at `t` against the exact solution of [`smooth_ode`] from (1, 1).
+fn smooth_error(t: f64, y: &[f64; 2]) -> f64 {
+    (y[0] - t.sin().exp()).abs().max((y[1] - 1.0 / (1.0 + t)).abs())
+}
+
+/// The observed order between successive halvings of the step is 3.
+fn assert_third_order(errors: &[f64; 4]) {
+    for m in 1..4 {
+        let order = (errors[m - 1] / errors[m]).log2();
+        assert!((2.7..=3.4).contains(&order), "observed order {order} (errors {errors:?})");
+    }
+}
+
+#[test]
+fn third_order_convergence_with_a_kept_jacobian() {
+    // The Jacobian formed at t = 0 is kept for all fixed steps: a W-method keeps its
+    // order with any W.
+    let sys = smooth_ode();
     let t_end = 2.0_f64;
     let mut errors = [0.0; 4];
     for (m, e) in errors.iter_mut().enumerate() {
@@ -57,22 +74,16 @@ fn third_order_convergence_with_a_kept_jacobian() {
             r.step_fixed(&sys, k as f64 * h, &y, h, &mut y1, &mut err).unwrap();
             y = y1;
         }
-        *e = (y[0] - t_end.sin().exp()).abs().max((y[1] - 1.0 / (1.0 + t_end)).abs());
+        *e = smooth_error(t_end, &y);
     }
-    for m in 1..4 {
-        let order = (errors[m - 1] / errors[m]).log2();
-        assert!((2.7..=3.4).contains(&order), "observed order {order} (errors {errors:?})");
-    }
+    assert_third_order(&errors);
 }
 
 #[test]
 fn factors_serve_a_window_of_steps_and_the_order_holds() {
-    // The ODE of the test above; steps alternate a and 1.1a (inside LU_WINDOW): the
-    // factors of the first step serve all of them (W = (h_lu/h)·J), the order stays 3.
-    let sys = ode(|t, y, d| {
-        d[0] = y[0] * t.cos();
-        d[1] = -y[1] * y[1];
-    });
+    // Steps alternate a and 1.1a (inside LU_WINDOW): the factors of the first step serve
+    // all of them (W = (h_lu/h)·J, J kept from t = 0), the order stays 3.
+    let sys = smooth_ode();
     let t_end = 2.0_f64;
     let mut errors = [0.0; 4];
     for (m, e) in errors.iter_mut().enumerate() {
@@ -88,16 +99,13 @@ fn factors_serve_a_window_of_steps_and_the_order_holds() {
             assert_eq!(w.lu_h, a, "refactored at step {k}");
             (t, y) = (t + h, y1);
         }
-        *e = (y[0] - t_end.sin().exp()).abs().max((y[1] - 1.0 / (1.0 + t_end)).abs());
+        *e = smooth_error(t_end, &y);
         // a step beyond the window is factored afresh
         (sys.f)(t, &y, &mut f0);
         step(&mut w, &sys, t, &y, &f0, 1.2 * a, &mut y1, &mut err, &mut ytmp, &mut fs, &mut n_rhs).unwrap();
         assert_eq!(w.lu_h, 1.2 * a);
     }
-    for m in 1..4 {
-        let order = (errors[m - 1] / errors[m]).log2();
-        assert!((2.7..=3.4).contains(&order), "observed order {order} (errors {errors:?})");
-    }
+    assert_third_order(&errors);
 }
 
 #[test]
