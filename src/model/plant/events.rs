@@ -35,6 +35,20 @@ impl Plant {
     /// The event functions at time `t` and state `y` from the measured quantities `m` of one
     /// evaluation of `y`.
     pub(super) fn events_of(&self, t: f64, y: &StateVec, m: &Meas, g: &mut [f64]) {
+        self.events_but_maneuver(t, y, m, &mut g[..MANEUVER]);
+        self.maneuver_events(t, y, &mut g[MANEUVER..]);
+    }
+
+    /// The maneuver tracker's event functions (`g[MANEUVER..]` of [`Plant::events_of`]): they
+    /// depend on the tracker's state, which every accepted point updates.
+    pub(super) fn maneuver_events(&self, t: f64, y: &StateVec, g: &mut [f64]) {
+        g.copy_from_slice(&self.tracker.events(&self.params.maneuver, &self.track_point(t, y)));
+    }
+
+    /// The event functions before `MANEUVER` (`g` of that length): a function of `t`, of the
+    /// evaluation's key (`handoff::Key`: the state, inputs, switchgear, pitch interlock) through
+    /// `m` and the switchgear, and of the quality tracker's `f_out` only.
+    pub(super) fn events_but_maneuver(&self, t: f64, y: &StateVec, m: &Meas, g: &mut [f64]) {
         let prot = &self.params.protection;
         let rr = prot.reset_ratio;
         let set_active = prot.enabled && m.sets && m.n_on > 0;
@@ -69,7 +83,6 @@ impl Plant {
                 -1.0
             };
         }
-        g[MANEUVER..].copy_from_slice(&self.tracker.events(&self.params.maneuver, &self.track_point(t, y)));
     }
 }
 

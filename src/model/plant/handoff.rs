@@ -13,7 +13,7 @@
 //! afresh otherwise (a trip, a relay's timer, a new input, another state).
 
 use super::switchgear::Switchgear;
-use super::{Eval, Inputs, Plant, StateVec, N_PROP, N_THR};
+use super::{events, Eval, Inputs, Plant, StateVec, N_PROP, N_THR};
 use std::cell::Cell;
 
 /// Everything of the plant an evaluation depends on besides its fixed parameters.
@@ -63,21 +63,54 @@ impl Plant {
         let mut slot = self.handoff.slot.take().unwrap_or_default();
         let same = slot.valid && now.is_some_and(|y| self.key_is(&slot.key, y));
         slot.valid = false;
+        if !same {
+            slot.g_at = None;
+        }
         (slot, same)
     }
 }
 
 /// The evaluation kept at a point and the key it was made with.
-#[derive(Default)]
 pub(super) struct Slot {
     key: Key,
     /// `eval` was made with `key` and not yet taken.
     valid: bool,
     /// The evaluation; also the buffer the next evaluation of a user is written into.
     pub(super) eval: Eval,
+    /// The event functions before `events::MANEUVER` of `eval` (by `System::events`), valid
+    /// while `g_at` is set: the bits of their time and the quality tracker's `f_out` then.
+    g: [f64; events::MANEUVER],
+    g_at: Option<(u64, bool)>,
+}
+
+impl Default for Slot {
+    fn default() -> Slot {
+        Slot { key: Key::default(), valid: false, eval: Eval::default(), g: [0.0; events::MANEUVER], g_at: None }
+    }
 }
 
 impl Slot {
+    /// Evaluates `y` into `eval` (see [`Plant::evaluate_into`]); the event functions kept with
+    /// the former evaluation are forgotten. Every evaluation into the slot goes through here.
+    pub(super) fn evaluate(&mut self, plant: &Plant, y: &StateVec, full: bool) {
+        self.g_at = None;
+        plant.evaluate_into(y, &mut self.eval, full);
+    }
+
+    /// Keeps `g`, the event functions before `events::MANEUVER` of `eval` at time `t`.
+    pub(super) fn keep_events(&mut self, plant: &Plant, t: f64, g: &[f64]) {
+        self.g.copy_from_slice(g);
+        self.g_at = Some((t.to_bits(), plant.quality.f_out));
+    }
+
+    /// The event functions kept by [`Slot::keep_events`] if they are those of `eval` at time
+    /// `t` now (taken once). With `eval` taken as that of the plant's key now, they depend on
+    /// nothing else (`Plant::events_but_maneuver`).
+    pub(super) fn take_events(&mut self, plant: &Plant, t: f64) -> Option<&[f64]> {
+        let at = self.g_at.take();
+        (at == Some((t.to_bits(), plant.quality.f_out))).then_some(&self.g[..])
+    }
+
     /// Writes the key of an evaluation of `y` by `plant` now (before the evaluation's
     /// discrete consequences, if any, change it); `eval` is kept only after [`Slot::keep`].
     pub(super) fn set_key(&mut self, plant: &Plant, y: &StateVec) {

@@ -464,10 +464,16 @@ impl System<N_STATES> for Plant {
         // the discrete update's last evaluation if it was at this point (`handoff.rs`)
         let (mut slot, kept) = self.lend_slot(Some(y));
         if !kept {
-            self.evaluate_into(y, &mut slot.eval, false);
+            slot.evaluate(self, y, false);
         }
         self.rhs_of(&slot.eval, dydt);
-        self.events_of(t, y, &slot.eval.meas, g);
+        // and the event functions of `events` at this point if nothing they depend on changed
+        let (fixed, rest) = g.split_at_mut(events::MANEUVER);
+        match slot.take_events(self, t) {
+            Some(kept_g) => fixed.copy_from_slice(kept_g),
+            None => self.events_but_maneuver(t, y, &slot.eval.meas, fixed),
+        }
+        self.maneuver_events(t, y, rest);
         self.handoff.restore(slot);
         Ok(())
     }
@@ -481,8 +487,9 @@ impl System<N_STATES> for Plant {
 
     fn events(&self, t: f64, y: &StateVec, g: &mut [f64]) {
         let (mut slot, _) = self.lend_slot(None);
-        self.evaluate_into(y, &mut slot.eval, true);
+        slot.evaluate(self, y, true);
         self.events_of(t, y, &slot.eval.meas, g);
+        slot.keep_events(self, t, &g[..events::MANEUVER]);
         // the solver calls `on_accepted` next, at this state if the step ends here
         slot.set_key(self, y);
         slot.keep();

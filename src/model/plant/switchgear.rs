@@ -240,7 +240,7 @@ impl Plant {
                 slot.set_key(self, y);
             }
             if !have {
-                self.evaluate_into(y, &mut slot.eval, true);
+                slot.evaluate(self, y, true);
             }
             have = false;
             let e = &slot.eval;
