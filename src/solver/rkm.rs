@@ -509,14 +509,20 @@ where
     /// folded as in [`first_non_finite`]); the search for the index only when one is not
     /// finite. The maximum is taken in the same order as a component-by-component loop, so
     /// the norm's bits do not depend on the fusion.
+    ///
+    /// The maxima by [`max_ordered`] (one compare-and-select) rather than `f64::max` (which
+    /// also handles NaN): the norm is used only when `y`, `y1` and `err` are all finite (`y` is
+    /// checked at the start and after every accepted step), and then every operand is ≥ +0
+    /// (absolute values, and quotients of them by a scale ≥ atol > 0, `Tolerances::validate`)
+    /// and not NaN, where both give the same bits.
     fn error_norm(&self, y: &[f64; N]) -> Trial {
         let tol = &self.tol;
         let mut norm: f64 = 0.0;
         let mut bad = 0u64;
         for (&y0, (&y1, &err)) in y.iter().zip(self.y1.iter().zip(self.err.iter())) {
             bad |= non_finite_bit(y1) | non_finite_bit(err);
-            let scale = tol.atol + tol.rtol * y0.abs().max(y1.abs());
-            norm = norm.max(err.abs() / scale);
+            let scale = tol.atol + tol.rtol * max_ordered(y0.abs(), y1.abs());
+            norm = max_ordered(norm, err.abs() / scale);
         }
         if bad >> 63 != 0 {
             let i = self.y1.iter().zip(self.err.iter()).position(|(a, e)| !a.is_finite() || !e.is_finite());
@@ -601,6 +607,18 @@ where
             }
         }
         Ok(hi)
+    }
+}
+
+/// The larger of `a` and `b`, `b` when they compare equal or either is NaN: `f64::max` for
+/// operands that are not NaN and not zeros of opposite sign (one compare-and-select, as x86's
+/// `maxsd`).
+#[inline]
+fn max_ordered(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
     }
 }
 
