@@ -14,7 +14,7 @@
 
 use super::error::ModelError;
 use super::io::{Outputs, MAX_SETS, N_PROP, N_THR};
-use super::peak::{Bounds, Window};
+use super::peak::{self, Bounds, Window};
 
 /// The extremes as outputs (0 before `maneuver.start`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -110,7 +110,10 @@ impl Tracker {
         self.take(&x);
         let reach = locate.then(|| self.bounds());
         let located = self.win.push(t, &x, reach.as_ref());
-        self.take(&located);
+        if peak::any_located(&located) {
+            // (most samples locate nothing: all NaN, which `take` ignores)
+            self.take(&located);
+        }
     }
 
     /// The extremes so far per signal of [`signals`] (the maxima; the voltage's and frequency's

@@ -69,6 +69,12 @@ pub fn vertex(t: [f64; 3], v: [f64; 3]) -> Option<f64> {
     (lebesgue <= MAX_LEBESGUE && (value - v[1]).abs() <= spread && value.is_finite()).then_some(value)
 }
 
+/// Whether [`Window::push`] located a candidate for any signal (one not NaN).
+#[inline]
+pub fn any_located<const M: usize>(out: &[f64; M]) -> bool {
+    out.iter().fold(false, |acc, v| acc | !v.is_nan())
+}
+
 /// A tracker's extremes so far, per signal: the highest (`hi`) and lowest (`lo`) value it
 /// tracks, −∞ / +∞ (or NaN) for a side it does not track.
 #[derive(Clone, Copy, Debug)]
@@ -134,7 +140,9 @@ impl<const M: usize> Window<M> {
             let (v0, v1) = (self.v[0][i], self.v[1][i]);
             if let Some(b) = reach.filter(|_| self.n[i] == 2 && fin) {
                 // the cheap tests first: most samples are no local extreme, or one far inside
-                let spread = (v1 - v0).abs().max((v1 - xi).abs());
+                // (finite operands ≥ +0: a compare-and-select gives `f64::max`'s bits)
+                let (d0, d2) = ((v1 - v0).abs(), (v1 - xi).abs());
+                let spread = if d0 > d2 { d0 } else { d2 };
                 let up = v1 > v0 && v1 > xi && v1 + spread > b.hi[i];
                 let down = v1 < v0 && v1 < xi && v1 - spread < b.lo[i];
                 if up || down {

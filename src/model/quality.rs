@@ -24,7 +24,7 @@
 
 use super::io::{QualityOut, N_PROP};
 use super::error::ModelError;
-use super::peak::{Bounds, Window};
+use super::peak::{self, Bounds, Window};
 
 /// Class limits and recovery bands (per unit of the ratings, times in s).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -204,7 +204,10 @@ impl Tracker {
         self.take(&x);
         let reach = p.locate.then(|| self.bounds());
         let located = self.win.push(s.t, &x, reach.as_ref());
-        self.take(&located);
+        if peak::any_located(&located) {
+            // (most samples locate nothing: all NaN, which `take` ignores)
+            self.take(&located);
+        }
         if !s.live {
             self.blackout = true;
         }
