@@ -14,6 +14,8 @@
 
 use super::switchgear::Switchgear;
 use super::{events, Eval, Inputs, Plant, StateVec, N_PROP, N_THR};
+use crate::model::pms::Standby;
+use crate::model::protection::{Relay, Trips};
 use std::cell::Cell;
 
 /// Everything of the plant an evaluation depends on besides its fixed parameters.
@@ -27,8 +29,63 @@ pub(super) struct Key {
     steer: [f64; 1 + N_PROP],
 }
 
+/// `a` and `b` the same bit for bit (one pass without a branch per component).
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.iter().zip(b.iter()).all(|(x, y)| x.to_bits() == y.to_bits())
+    a.iter().zip(b.iter()).fold(0u64, |acc, (x, y)| acc | (x.to_bits() ^ y.to_bits())) == 0
+}
+
+/// `a == b` by the derived equalities (f64 fields by `==`: a NaN never matches), without a
+/// branch per field. Every field is named, so one added to these structures fails to compile
+/// until it is compared here too.
+fn same_switchgear(a: &Switchgear, b: &Switchgear) -> bool {
+    let Switchgear {
+        tripped,
+        pms_on,
+        on_prev,
+        conv_tripped,
+        relays,
+        conv_relays,
+        trips,
+        thr_permit,
+        thr_blocked,
+        standby,
+        n_applied,
+        limiting,
+        n_pms,
+        t_topo,
+    } = a;
+    let relay_same = |x: &Relay, y: &Relay| {
+        let Relay { picked, t_pick } = x;
+        (*picked == y.picked) & (*t_pick == y.t_pick)
+    };
+    let mut relays_same = true;
+    for i in 0..relays.len() {
+        relays_same &= relay_same(&relays[i], &b.relays[i]);
+    }
+    for j in 0..conv_relays.len() {
+        relays_same &= relay_same(&conv_relays[j], &b.conv_relays[j]);
+    }
+    let Trips { n, first_code, first_time, last_code, last_time } = trips;
+    let Standby { starting, set, t_start } = standby;
+    relays_same
+        && *tripped == b.tripped
+        && *pms_on == b.pms_on
+        && *on_prev == b.on_prev
+        && *conv_tripped == b.conv_tripped
+        && *thr_permit == b.thr_permit
+        && *thr_blocked == b.thr_blocked
+        && *n_applied == b.n_applied
+        && *limiting == b.limiting
+        && *n_pms == b.n_pms
+        && *t_topo == b.t_topo
+        && *n == b.trips.n
+        && *first_code == b.trips.first_code
+        && *first_time == b.trips.first_time
+        && *last_code == b.trips.last_code
+        && *last_time == b.trips.last_time
+        && *starting == b.standby.starting
+        && *set == b.standby.set
+        && *t_start == b.standby.t_start
 }
 
 impl Plant {
@@ -52,7 +109,7 @@ impl Plant {
             && (0..N_PROP).all(|j| k.steer[1 + j].to_bits() == self.azimuth_set(j).to_bits())
             && k.thr_ready == self.thr_ready
             && k.inputs == self.inputs
-            && k.sw == self.sw
+            && same_switchgear(&k.sw, &self.sw)
     }
 
     /// Borrows the handoff's buffer (give it back with [`Handoff::restore`]). With `now` = `y`,
