@@ -50,6 +50,9 @@ pub(super) fn pi_factor(e: f64, e_prev: f64, x: f64, beta: f64) -> f64 {
     if e <= 0.0 {
         FAC_MAX
     } else {
-        (SAFETY * e.powf(-(x - 0.75 * beta)) * e_prev.powf(beta)).clamp(FAC_MIN, FAC_MAX)
+        // the I law (β = 0) without the library call: pow(x, ±0) = 1 for every x (C's Annex
+        // F), and the product with 1 is exact, so the same bits
+        let memory = if beta == 0.0 { 1.0 } else { e_prev.powf(beta) };
+        (SAFETY * e.powf(-(x - 0.75 * beta)) * memory).clamp(FAC_MIN, FAC_MAX)
     }
 }
