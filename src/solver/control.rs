@@ -56,3 +56,23 @@ pub(super) fn pi_factor(e: f64, e_prev: f64, x: f64, beta: f64) -> f64 {
         (SAFETY * e.powf(-(x - 0.75 * beta)) * memory).clamp(FAC_MIN, FAC_MAX)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The I law (β = 0) skips `e_prev^β`; the factor keeps the bits of the formula with the
+    /// library's `pow(e_prev, 0)`, whatever `e_prev` is (0, subnormal, huge, ∞, NaN).
+    #[test]
+    fn i_law_without_pow_keeps_the_bits() {
+        let prev = [0.0, 5e-324, 1e-10, 0.3, 1.0, 7.0, 1e300, f64::INFINITY, f64::NAN];
+        for k in 0..400 {
+            let e = 1.07f64.powi(k - 200);
+            for &p in &prev {
+                let x = 0.2;
+                let formula = (SAFETY * e.powf(-(x - 0.75 * 0.0)) * p.powf(0.0)).clamp(FAC_MIN, FAC_MAX);
+                assert_eq!(pi_factor(e, p, x, 0.0).to_bits(), formula.to_bits(), "e = {e:e}, e_prev = {p:e}");
+            }
+        }
+    }
+}

@@ -60,7 +60,7 @@ pub use super::merson::{MERSON_A, MERSON_B, MERSON_C, MERSON_E};
 pub use super::settings::{SolverError, Stats, Tolerances};
 pub use super::control::PI_BETA;
 use super::control::{plan_step, pi_factor, step_factor, ERR_PREV_MIN, EXPONENT};
-use super::scan::{any_crossing, crossed, first_non_finite, non_finite_bit};
+use super::scan::{any_crossing, crossed, first_non_finite, max_ordered, non_finite_bit};
 
 /// Factor applied to the step size after a step that produced a non-finite value.
 const FAC_NON_FINITE: f64 = 0.25;
@@ -607,18 +607,6 @@ where
             }
         }
         Ok(hi)
-    }
-}
-
-/// The larger of `a` and `b`, `b` when they compare equal or either is NaN: `f64::max` for
-/// operands that are not NaN and not zeros of opposite sign (one compare-and-select, as x86's
-/// `maxsd`).
-#[inline]
-fn max_ordered(a: f64, b: f64) -> f64 {
-    if a > b {
-        a
-    } else {
-        b
     }
 }
 

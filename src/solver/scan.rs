@@ -39,3 +39,33 @@ pub(super) fn non_finite_bit(x: f64) -> u64 {
     const EXP_UNIT: u64 = 0x0010_0000_0000_0000;
     (x.to_bits() & EXP) + EXP_UNIT
 }
+
+/// The larger of `a` and `b`, `b` when they compare equal or either is NaN: `f64::max` for
+/// operands that are not NaN and not zeros of opposite sign (one compare-and-select, as x86's
+/// `maxsd`).
+#[inline]
+pub(super) fn max_ordered(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `max_ordered` gives `f64::max`'s bits wherever the error norm uses it (operands ≥ +0,
+    /// finite or +∞, not NaN), on a grid of magnitudes with ties, subnormals and +∞.
+    #[test]
+    fn max_ordered_is_f64_max_on_non_negative_operands() {
+        let mut v = vec![0.0, f64::MIN_POSITIVE, 5e-324, 1e-300, 0.5, 1.0, 1.0 + f64::EPSILON, 3.0, 1e300, f64::MAX, f64::INFINITY];
+        v.extend((0..200).map(|i| 1.37f64.powi(i - 100)));
+        for &a in &v {
+            for &b in &v {
+                assert_eq!(max_ordered(a, b).to_bits(), a.max(b).to_bits(), "max({a:e}, {b:e})");
+            }
+        }
+    }
+}

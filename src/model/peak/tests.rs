@@ -162,3 +162,14 @@ fn fits_only_where_they_could_pass_the_extremes() {
     let got = [0.0, 0.7, 1.4].map(|t| win.push(t, &[y(t)], Some(&b))[0])[2];
     assert!((got + 1.0).abs() < 1e-12, "a minimum: {got}");
 }
+
+#[test]
+fn any_located_sees_one_candidate_among_nans() {
+    let mut out = [f64::NAN; 7];
+    assert!(!any_located(&out));
+    for i in 0..7 {
+        out = [f64::NAN; 7];
+        out[i] = -0.0;
+        assert!(any_located(&out), "candidate {i}");
+    }
+}

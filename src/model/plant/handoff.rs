@@ -255,6 +255,81 @@ impl std::fmt::Debug for Handoff {
 mod tests {
     use super::*;
     use crate::model::plant::{layout, Params};
+    use crate::solver::System;
+
+    /// `same_switchgear` is the derived equality: one field changed at a time (every relay's
+    /// two, the trips', the standby's and the rest), and a NaN that never matches.
+    #[test]
+    fn switchgear_compared_field_by_field() {
+        let a = Switchgear::default();
+        let mut changes: Vec<Box<dyn Fn(&mut Switchgear)>> = vec![
+            Box::new(|s| s.tripped[1] = true),
+            Box::new(|s| s.pms_on[0] = true),
+            Box::new(|s| s.on_prev[1] = true),
+            Box::new(|s| s.conv_tripped[0] = true),
+            Box::new(|s| s.trips.n = 1),
+            Box::new(|s| s.trips.first_code = 3),
+            Box::new(|s| s.trips.first_time = 1.0),
+            Box::new(|s| s.trips.last_code = 3),
+            Box::new(|s| s.trips.last_time = 1.0),
+            Box::new(|s| s.thr_permit[1] = true),
+            Box::new(|s| s.thr_blocked[0] = true),
+            Box::new(|s| s.standby.starting = true),
+            Box::new(|s| s.standby.set = 1),
+            Box::new(|s| s.standby.t_start = 2.0),
+            Box::new(|s| s.n_applied = 2),
+            Box::new(|s| s.limiting = true),
+            Box::new(|s| s.n_pms = 2),
+            Box::new(|s| s.t_topo = 3.0),
+            Box::new(|s| s.t_topo = f64::NAN),
+        ];
+        for i in 0..a.relays.len() {
+            changes.push(Box::new(move |s| s.relays[i].picked = true));
+            changes.push(Box::new(move |s| s.relays[i].t_pick = 0.5));
+        }
+        for j in 0..a.conv_relays.len() {
+            changes.push(Box::new(move |s| s.conv_relays[j].picked = true));
+            changes.push(Box::new(move |s| s.conv_relays[j].t_pick = 0.5));
+        }
+        assert!(same_switchgear(&a, &a));
+        for (n, change) in changes.iter().enumerate() {
+            let mut b = a;
+            change(&mut b);
+            assert_eq!(same_switchgear(&a, &b), a == b, "change {n}");
+            assert!(!same_switchgear(&a, &b), "change {n} not seen");
+            assert_eq!(same_switchgear(&b, &b), b == b, "change {n} with itself");
+        }
+    }
+
+    /// The event functions `events` keeps are handed on to `rhs_and_events` only at the same
+    /// time, and are then those of a fresh evaluation (a clone starts with an empty handoff);
+    /// a relay picked up makes its timer depend on `t`.
+    #[test]
+    fn kept_event_functions_only_at_the_same_instant() {
+        let mut plant = Plant::new(Params::default()).expect("default parameters");
+        let mut y = plant.initial_state().expect("initial state");
+        y[layout::GEN] = 0.85; // the under-frequency element picks up
+        let n = plant.n_events();
+        let (mut g, mut g_fresh) = (vec![0.0; n], vec![0.0; n]);
+        let mut dy = [0.0; layout::N];
+        for t in [0.0, 0.01] {
+            plant.events(t, &y, &mut g);
+            plant.on_accepted(t, &mut y);
+        }
+        assert!(plant.sw.relays.iter().any(|r| r.picked), "a timer runs");
+        for dt in [0.0, 0.005] {
+            plant.events(0.01, &y, &mut g);
+            plant.on_accepted(0.01, &mut y);
+            let kept = plant.handoff.slot.take().expect("slot");
+            assert!(kept.g_at.is_some(), "kept at the accepted point");
+            plant.handoff.restore(kept);
+            let t = 0.01 + dt;
+            plant.rhs_and_events(t, &y, &mut dy, &mut g).expect("rhs");
+            plant.clone().rhs_and_events(t, &y, &mut dy, &mut g_fresh).expect("rhs");
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&g), bits(&g_fresh), "t = {t}");
+        }
+    }
 
     #[test]
     fn taken_once_and_only_with_the_same_key() {
