@@ -58,10 +58,13 @@ fn same_switchgear(a: &Switchgear, b: &Switchgear) -> bool {
         let Relay { picked, t_pick } = x;
         (*picked == y.picked) & (*t_pick == y.t_pick)
     };
+    // by index: the iterators' zip or fold cost 0.07–0.14 M more instructions in the stiff run
     let mut relays_same = true;
+    #[allow(clippy::needless_range_loop)]
     for i in 0..relays.len() {
         relays_same &= relay_same(&relays[i], &b.relays[i]);
     }
+    #[allow(clippy::needless_range_loop)]
     for j in 0..conv_relays.len() {
         relays_same &= relay_same(&conv_relays[j], &b.conv_relays[j]);
     }
@@ -262,7 +265,8 @@ mod tests {
     #[test]
     fn switchgear_compared_field_by_field() {
         let a = Switchgear::default();
-        let mut changes: Vec<Box<dyn Fn(&mut Switchgear)>> = vec![
+        type Change = Box<dyn Fn(&mut Switchgear)>;
+        let mut changes: Vec<Change> = vec![
             Box::new(|s| s.tripped[1] = true),
             Box::new(|s| s.pms_on[0] = true),
             Box::new(|s| s.on_prev[1] = true),
