@@ -6,11 +6,17 @@
 //! the next communication step) `rhs_and_events` evaluates it a third time. An evaluation
 //! (`Plant::evaluate`) is a function of the state, the held inputs, the pitch interlock, the
 //! switchgear and the steering set-points (the parameters and derived quantities are fixed
-//! for a plant; `t` enters only the event functions, `events_of`, which are always computed
-//! afresh). So `events` keeps its evaluation for the discrete update, and the discrete update
+//! for a plant; `t` enters only the event functions, `events_of`, computed afresh but for
+//! the handoff below). So `events` keeps its evaluation for the discrete update, and the discrete update
 //! its last one for `rhs_and_events`, each with that [`Key`]; a user takes it (once) only when
 //! the plant's key is the same bit for bit, so the results are bit-identical, and evaluates
 //! afresh otherwise (a trip, a relay's timer, a new input, another state).
+//!
+//! The event functions before `events::MANEUVER` that `events` computed go along with its
+//! evaluation ([`Slot::keep_events`]): besides the key they depend only on `t` and the quality
+//! tracker's `f_out` (`Plant::events_but_maneuver`), so `rhs_and_events` takes them when its
+//! evaluation is the kept one and both are the same bit for bit; any evaluation into the slot
+//! forgets them ([`Slot::evaluate`]).
 
 use super::switchgear::Switchgear;
 use super::{events, Eval, Inputs, Plant, StateVec, N_PROP, N_THR};
