@@ -60,7 +60,7 @@ pub use super::merson::{MERSON_A, MERSON_B, MERSON_C, MERSON_E};
 pub use super::settings::{SolverError, Stats, Tolerances};
 pub use super::control::PI_BETA;
 use super::control::{plan_step, pi_factor, step_factor, ERR_PREV_MIN, EXPONENT};
-use super::scan::{any_crossing, crossed, first_non_finite, non_finite_bit};
+use super::scan::{any_crossing, crossed, first_non_finite, max_ordered, non_finite_bit};
 
 /// Factor applied to the step size after a step that produced a non-finite value.
 const FAC_NON_FINITE: f64 = 0.25;
@@ -509,14 +509,20 @@ where
     /// folded as in [`first_non_finite`]); the search for the index only when one is not
     /// finite. The maximum is taken in the same order as a component-by-component loop, so
     /// the norm's bits do not depend on the fusion.
+    ///
+    /// The maxima by [`max_ordered`] (one compare-and-select) rather than `f64::max` (which
+    /// also handles NaN): the norm is used only when `y`, `y1` and `err` are all finite (`y` is
+    /// checked at the start and after every accepted step), and then every operand is ≥ +0
+    /// (absolute values, and quotients of them by a scale ≥ atol > 0, `Tolerances::validate`)
+    /// and not NaN, where both give the same bits.
     fn error_norm(&self, y: &[f64; N]) -> Trial {
         let tol = &self.tol;
         let mut norm: f64 = 0.0;
         let mut bad = 0u64;
         for (&y0, (&y1, &err)) in y.iter().zip(self.y1.iter().zip(self.err.iter())) {
             bad |= non_finite_bit(y1) | non_finite_bit(err);
-            let scale = tol.atol + tol.rtol * y0.abs().max(y1.abs());
-            norm = norm.max(err.abs() / scale);
+            let scale = tol.atol + tol.rtol * max_ordered(y0.abs(), y1.abs());
+            norm = max_ordered(norm, err.abs() / scale);
         }
         if bad >> 63 != 0 {
             let i = self.y1.iter().zip(self.err.iter()).position(|(a, e)| !a.is_finite() || !e.is_finite());
