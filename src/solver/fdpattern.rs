@@ -14,7 +14,9 @@
 //! Each full estimate's non-zero entries are added to the pattern (it only grows), so the
 //! grouped estimate equals the column-by-column one entry for entry while the system's
 //! dependencies stay within the pattern. `∂f/∂t` is formed by one more right-hand side at
-//! every refresh (exactly 0 for an autonomous system such as the plant). The pattern is part
+//! every refresh, except for a system that declares its right-hand side independent of `t`
+//! ([`System::autonomous`], as the plant does): its `∂f/∂t` is 0 exactly, with no
+//! evaluation (the difference gave exactly 0 there too). The pattern is part
 //! of the solver's carried state ([`KnownPattern::save`]) so that a restored FMU state
 //! continues bit for bit.
 
@@ -62,7 +64,11 @@ impl<const N: usize> KnownPattern<N> {
         (jac, f_t): (&mut [[f64; N]; N], &mut [f64; N]),
         n_rhs: &mut u64,
     ) -> Result<(), String> {
-        time_derivative(sys, t, y, f0, f_t, n_rhs)?;
+        if sys.autonomous() {
+            *f_t = [0.0; N];
+        } else {
+            time_derivative(sys, t, y, f0, f_t, n_rhs)?;
+        }
         let grouped = N <= MAX_N
             && !self.full_due
             && self.since_full < FULL_EVERY
@@ -189,6 +195,32 @@ mod tests {
         assert_eq!(n, 3, "grouped");
         assert_eq!((jac, ft), column_by_column(&Four(1.0), &y));
         assert!(ft[3] != 0.0, "∂f_3/∂t = 1: {ft:?}");
+    }
+
+    /// [`Four`] without its `t` term, declared autonomous.
+    struct Auto;
+
+    impl System<4> for Auto {
+        fn rhs(&self, t: f64, y: &[f64; 4], d: &mut [f64; 4]) -> Result<(), String> {
+            Four(0.0).rhs(t, y, d)
+        }
+        fn autonomous(&self) -> bool {
+            true
+        }
+    }
+
+    #[test]
+    fn an_autonomous_system_gets_f_t_zero_without_an_evaluation() {
+        let y = [0.3, -1.2, 2.0, 0.7];
+        let (mut p, mut q) = (KnownPattern::default(), KnownPattern::default());
+        for _ in 0..2 {
+            let (mut f0, mut jac, mut f_t, mut n) = ([0.0; 4], [[0.0; 4]; 4], [1.0; 4], 0);
+            Auto.rhs(0.5, &y, &mut f0).unwrap();
+            p.estimate(&Auto, (0.5, &y, &f0), (&mut jac, &mut f_t), &mut n).unwrap();
+            let (jac_t, ft_t, n_t) = refresh(&Four(0.0), &mut q, &y);
+            assert_eq!((jac, f_t), (jac_t, ft_t), "the same estimate, f_t = 0");
+            assert_eq!(n + 1, n_t, "one evaluation fewer: {n} against {n_t}");
+        }
     }
 
     #[test]

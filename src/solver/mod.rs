@@ -100,4 +100,12 @@ pub trait System<const N: usize> {
     fn jacobian(&self, _t: f64, _y: &[f64; N], _jac: &mut [[f64; N]; N]) -> Result<bool, String> {
         Ok(false)
     }
+
+    /// Whether [`System::rhs`] does not depend on `t` (the time may still enter the event
+    /// functions). A system that says so gets `∂f/∂t = 0` exactly in the stiff method's
+    /// refreshes, without the forward difference in `t` (one right-hand side per refresh);
+    /// the default, `false`, keeps the difference.
+    fn autonomous(&self) -> bool {
+        false
+    }
 }

@@ -499,6 +499,12 @@ impl System<N_STATES> for Plant {
     fn on_accepted(&mut self, t: f64, y: &mut StateVec) {
         self.accepted(t, y);
     }
+
+    /// `rhs` ignores `t`: `evaluate_into` reads only the state and the discrete state; the
+    /// time enters the event functions (`events_of`: timers) and the discrete update only.
+    fn autonomous(&self) -> bool {
+        true
+    }
 }
 
 impl Plant {
