@@ -54,6 +54,12 @@ impl<const N: usize> KnownPattern<N> {
         self.full_due = true;
     }
 
+    /// The known pattern (row `i`'s columns as bits), if there is one (`None` before the
+    /// first estimate and for more than 53 states).
+    pub fn rows(&self) -> Option<&[u64; N]> {
+        (N <= MAX_N && self.rows.iter().any(|&m| m != 0)).then_some(&self.rows)
+    }
+
     /// The forward-difference Jacobian and `f_t` at the point `(t, y, f(t, y))`: grouped by
     /// the known pattern or column by column (module documentation). Right-hand sides are
     /// counted in `n_rhs`.

@@ -272,9 +272,15 @@ where
     /// Takes `jac` as the kept Jacobian (row-major) and drops the factors of the old one.
     fn set_jacobian(&mut self, jac: &[[f64; N]; N]) {
         self.jac = SMatrix::from_fn(|i, j| jac[i][j]);
+        // (analysed on the known pattern when it covers J: once per pattern, not per J)
+        let cover = self.pattern.rows();
         match self.sparse.as_mut() {
-            Some(sp) => sp.rebuild(jac),
-            None if Sparse::<N>::supported() => self.sparse = Some(Sparse::new(jac)),
+            Some(sp) => sp.rebuild_within(jac, cover),
+            None if Sparse::<N>::supported() => {
+                let mut sp = Sparse::new(jac);
+                sp.rebuild_within(jac, cover);
+                self.sparse = Some(sp);
+            }
             None => {}
         }
         self.lu = Factors::None;

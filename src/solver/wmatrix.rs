@@ -202,6 +202,16 @@ impl<const N: usize> Sparse<N> {
     /// Takes a new `J`: its values, and a new analysis only if its pattern differs from the
     /// analysed one (the pattern changes rarely along a run). Allocates nothing.
     pub fn rebuild(&mut self, jac: &[[f64; N]; N]) {
+        self.rebuild_within(jac, None);
+    }
+
+    /// [`Sparse::rebuild`] on the pattern `cover` when it covers `J`'s non-zero entries
+    /// (row `i`'s columns as bits; the stiff method passes its known pattern, the union of
+    /// its estimates' patterns): the analysis is then made once per cover, and a `J` with
+    /// fewer entries refills the values only (its missing entries as zeros in their slots,
+    /// which leaves every dot product's value unchanged). Without a cover, or one that
+    /// misses an entry of `J`, the analysis is of `J`'s own pattern.
+    pub fn rebuild_within(&mut self, jac: &[[f64; N]; N], cover: Option<&[u64; N]>) {
         let mut mask = [0u64; N];
         for i in 0..N {
             for j in 0..N {
@@ -210,25 +220,31 @@ impl<const N: usize> Sparse<N> {
                 }
             }
         }
-        if !self.analysed || mask != self.mask {
-            self.analyse(&mask);
+        let target = match cover {
+            Some(c) if c.iter().zip(&mask).all(|(&c, &m)| m & !c == 0) => c,
+            _ => &mask,
+        };
+        if !self.analysed || *target != self.mask {
+            self.analyse(target);
         }
         let (mut d_min, mut d_max, mut off) = (f64::INFINITY, f64::NEG_INFINITY, 0.0_f64);
+        // (the analysed pattern's entries in the order of `j_slot`; it holds every non-zero)
         let mut slots = self.j_slot.as_slice().iter();
         for i in 0..N {
             d_min = d_min.min(jac[i][i]);
             d_max = d_max.max(jac[i][i]);
-            for j in 0..N {
+            let mut m = self.mask[i];
+            while m != 0 {
+                let j = m.trailing_zeros() as usize;
                 let v = jac[i][j];
-                if v != 0.0 {
-                    // (a slot for every entry when the pattern fits; else none, unused)
-                    if let Some(&s) = slots.next() {
-                        self.j_w[usize::from(s)] = v;
-                    }
-                    if i != j {
-                        off = off.max(v.abs());
-                    }
+                // (a slot for every entry when the pattern fits; else none, unused)
+                if let Some(&s) = slots.next() {
+                    self.j_w[usize::from(s)] = v;
                 }
+                if i != j {
+                    off = off.max(v.abs());
+                }
+                m &= m - 1;
             }
         }
         (self.j_diag_min, self.j_diag_max, self.j_off_max) = (d_min, d_max, off);

@@ -336,3 +336,68 @@ fn markowitz_fills_less_than_minimum_degree_on_the_plants_pattern() {
     assert_eq!(fill_counts(&mask, min_degree(&mask)), (57, 44, 132), "minimum degree");
     assert_eq!(fill_counts(&mask, markowitz(&mask)), (52, 39, 68), "Markowitz");
 }
+
+fn mask_of<const N: usize>(p: &[[bool; N]; N]) -> [u64; N] {
+    core::array::from_fn(|r| (0..N).filter(|&c| p[r][c]).map(|c| 1u64 << c).sum())
+}
+
+#[test]
+fn a_covering_pattern_keeps_its_analysis_and_refills_the_values() {
+    let mut rng = Rng(99);
+    let p = plant_pattern();
+    let cover = mask_of(&p);
+    let mut s = Sparse::new(&jac_on(&p, &mut rng));
+    let (order, upd) = (s.order, s.upd.len);
+    // fewer entries (a row and an entry gone): the cover's analysis stays, the values change
+    let mut q = p;
+    q[16] = [false; 25];
+    q[4][12] = false;
+    let jac = jac_on(&q, &mut rng);
+    s.rebuild_within(&jac, Some(&cover));
+    assert_eq!((s.mask, s.order, s.upd.len), (cover, order, upd));
+    check_both(&mut s, &jac, 0.7, &mut rng);
+    // a cover that misses an entry of J: J's own analysis
+    let mut r = p;
+    r[13][0] = true;
+    let jac = jac_on(&r, &mut rng);
+    s.rebuild_within(&jac, Some(&cover));
+    assert_eq!(s.mask, mask_of(&r));
+    check_both(&mut s, &jac, 0.7, &mut rng);
+}
+
+/// Where the cover's Markowitz order is the one of J's own pattern, the covered analysis
+/// gives the same solution to the bit (its extra slots hold zeros); where the orders
+/// differ, the solutions differ by rounding only.
+#[test]
+fn a_cover_with_the_same_order_gives_the_same_bits() {
+    let mut rng = Rng(0x51ed_270b_a3f4_c2d1);
+    let (mut same, mut other) = (0, 0);
+    for _ in 0..200 {
+        let p = random_pattern::<25>(0.1, &mut rng);
+        let mut cover = p;
+        for _ in 0..1 {
+            let (r, c) = ((rng.next().abs() * 25.0) as usize % 25, (rng.next().abs() * 25.0) as usize % 25);
+            cover[r][c] = true;
+        }
+        let jac = jac_on(&p, &mut rng);
+        let exact = Sparse::new(&jac);
+        let mut covered = Sparse::new(&jac);
+        covered.rebuild_within(&jac, Some(&mask_of(&cover)));
+        let (mut a, mut b) = (exact, covered);
+        assert!(a.factor(0.4) && b.factor(0.4));
+        let rhs: [f64; 25] = core::array::from_fn(|_| rng.next());
+        let (mut xa, mut xb) = (rhs, rhs);
+        a.solve(&mut xa);
+        b.solve(&mut xb);
+        if a.order == b.order {
+            same += 1;
+            assert_eq!(xa, xb, "the same order, the same bits");
+        } else {
+            other += 1;
+            for i in 0..25 {
+                assert!((xa[i] - xb[i]).abs() <= 1e-12 * xa[i].abs().max(1.0), "x[{i}]: {} vs {}", xa[i], xb[i]);
+            }
+        }
+    }
+    assert!(same > 10 && other > 10, "both cases seen: {same} same order, {other} other");
+}
