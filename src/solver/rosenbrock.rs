@@ -32,9 +32,19 @@
 //! shows); it is kept while the steps succeed and refreshed after [`JAC_MAX_AGE`] accepted
 //! steps, after every rejected step whose Jacobian was formed before it (measured: skipping
 //! that refresh, or skipping it when the error ratio says the step was merely too long,
-//! costs more steps than it saves), and after an event. The kept Jacobian, its age, the
-//! factored step and the pattern are the carried state ([`Work::save`]). Nothing is
-//! allocated per step.
+//! costs more steps than it saves), and after an event. A system whose right-hand side does
+//! not depend on `t` ([`System::autonomous`], the plant) gets `f_t = 0` exactly, without the
+//! forward difference in `t` (one right-hand side per refresh). The W matrix's symbolic
+//! analysis (elimination order, fill, operation lists) is made on the known pattern when it
+//! covers the new Jacobian ([`Sparse::rebuild_within`]), so it is redone only when the
+//! pattern grows (8 analyses for the 66 new Jacobians of the paper's maneuver at a 1 s
+//! communication step, against 29 when every change of pattern was analysed) and a refresh
+//! refills the values only; it is a function of the carried
+//! Jacobian and pattern, so a restored state factors the same (docs/performance.md §2g).
+//! Measured and not kept: Schubert's sparse secant update of the kept Jacobian in place of
+//! the refresh after a rejected step (more steps and rejections, §2g). The kept Jacobian,
+//! its age, the factored step and the pattern are the carried state ([`Work::save`]).
+//! Nothing is allocated per step.
 
 #![allow(clippy::excessive_precision)] // the digits as published
 #![allow(clippy::needless_range_loop)] // stage and component indices, as the formulas write them

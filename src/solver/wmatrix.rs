@@ -7,7 +7,10 @@
 //! need. [`Sparse`] keeps `J`'s exactly non-zero entries (`W` is `I − c·J` to rounding,
 //! nothing is dropped) and an analysis of their pattern — an elimination order, the filled
 //! pattern in it and the flat lists of the numeric operations (each slot's terms `l_rk u_kj`,
-//! the solves' rows), redone only when a new Jacobian's pattern differs — and, for each `c`,
+//! the solves' rows), redone only when a new Jacobian's pattern differs from the analysed
+//! one and is not covered by the pattern the caller passes ([`Sparse::rebuild_within`]: the
+//! stiff method passes its known pattern, so the analysis is made once per pattern) — and,
+//! for each `c`,
 //! the numeric factors (Doolittle, row by row: `L` unit lower, `U` upper, reciprocals of the
 //! pivots), computed by loops over those lists (docs/performance.md §2b, §2f).
 //! The order is the Markowitz order on the diagonal ([`markowitz`]; Duff–Erisman–Reid,
