@@ -33,31 +33,41 @@ pub(super) fn stage_argument<const N: usize>(s: usize, y: &[f64; N], u: &[[f64; 
 }
 
 /// The right-hand side of stage `s`'s linear system into `u[s]`:
-/// `hγ f + γ Σ_{j<s} c_sj u_j + ft · f_t` (`ft = h²γγ_s`; one pass).
+/// `hγ f + γ Σ_{j<s} c_sj u_j + ft · f_t` (`ft = h²γγ_s`; one pass). `FT` false: `f_t` is 0
+/// (an autonomous system, [`System::autonomous`](super::System::autonomous)) and its term
+/// is left out (`v + ft·0 = v` but for the sign of a zero `v`).
 #[inline]
-pub(super) fn stage_rhs<const N: usize>(s: usize, hg: f64, ft: f64, f: &[f64; N], f_t: &[f64; N], u: &mut [[f64; N]; 4]) {
+pub(super) fn stage_rhs<const N: usize, const FT: bool>(
+    s: usize,
+    hg: f64,
+    ft: f64,
+    f: &[f64; N],
+    f_t: &[f64; N],
+    u: &mut [[f64; N]; 4],
+) {
     let c = &TRANSFORMED.c[s];
     let [u0, u1, u2, u3] = u;
+    let with_ft = |v: f64, i: usize| if FT { v + ft * f_t[i] } else { v };
     match s {
         0 => {
             for i in 0..N {
-                u0[i] = hg * f[i] + GAMMA * 0.0 + ft * f_t[i];
+                u0[i] = with_ft(hg * f[i] + GAMMA * 0.0, i);
             }
         }
         1 => {
             for i in 0..N {
-                u1[i] = hg * f[i] + GAMMA * (0.0 + c[0] * u0[i]) + ft * f_t[i];
+                u1[i] = with_ft(hg * f[i] + GAMMA * (0.0 + c[0] * u0[i]), i);
             }
         }
         2 => {
             for i in 0..N {
-                u2[i] = hg * f[i] + GAMMA * (0.0 + c[0] * u0[i] + c[1] * u1[i]) + ft * f_t[i];
+                u2[i] = with_ft(hg * f[i] + GAMMA * (0.0 + c[0] * u0[i] + c[1] * u1[i]), i);
             }
         }
         _ => {
             for i in 0..N {
                 let acc = 0.0 + c[0] * u0[i] + c[1] * u1[i] + c[2] * u2[i];
-                u3[i] = hg * f[i] + GAMMA * acc + ft * f_t[i];
+                u3[i] = with_ft(hg * f[i] + GAMMA * acc, i);
             }
         }
     }

@@ -461,6 +461,8 @@ where
         w.factor(h);
     }
     let hg = h * GAMMA;
+    // (f_t = 0 exactly: `KnownPattern::estimate` writes it so)
+    let autonomous = sys.autonomous();
     for s in 0..4 {
         let f: &[f64; N] = if s == 0 {
             f0
@@ -471,7 +473,12 @@ where
             sys.rhs(ts, ytmp, fs).map_err(|m| (ts, m))?;
             fs
         };
-        stage_rhs(s, hg, h * hg * gamma_sum(s), f, &w.f_t, &mut w.k);
+        let ft = h * hg * gamma_sum(s);
+        if autonomous {
+            stage_rhs::<N, false>(s, hg, ft, f, &w.f_t, &mut w.k);
+        } else {
+            stage_rhs::<N, true>(s, hg, ft, f, &w.f_t, &mut w.k);
+        }
         if !w.solve_stage(s) {
             return Ok(Some(0));
         }
