@@ -32,9 +32,19 @@
 //! shows); it is kept while the steps succeed and refreshed after [`JAC_MAX_AGE`] accepted
 //! steps, after every rejected step whose Jacobian was formed before it (measured: skipping
 //! that refresh, or skipping it when the error ratio says the step was merely too long,
-//! costs more steps than it saves), and after an event. The kept Jacobian, its age, the
-//! factored step and the pattern are the carried state ([`Work::save`]). Nothing is
-//! allocated per step.
+//! costs more steps than it saves), and after an event. A system whose right-hand side does
+//! not depend on `t` ([`System::autonomous`], the plant) gets `f_t = 0` exactly, without the
+//! forward difference in `t` (one right-hand side per refresh). The W matrix's symbolic
+//! analysis (elimination order, fill, operation lists) is made on the known pattern when it
+//! covers the new Jacobian ([`Sparse::rebuild_within`]), so it is redone only when the
+//! pattern grows (8 analyses for the 66 new Jacobians of the paper's maneuver at a 1 s
+//! communication step, against 29 when every change of pattern was analysed) and a refresh
+//! refills the values only; it is a function of the carried
+//! Jacobian and pattern, so a restored state factors the same (docs/performance.md §2g).
+//! Measured and not kept: Schubert's sparse secant update of the kept Jacobian in place of
+//! the refresh after a rejected step (more steps and rejections, §2g). The kept Jacobian,
+//! its age, the factored step and the pattern are the carried state ([`Work::save`]).
+//! Nothing is allocated per step.
 
 #![allow(clippy::excessive_precision)] // the digits as published
 #![allow(clippy::needless_range_loop)] // stage and component indices, as the formulas write them
@@ -272,9 +282,15 @@ where
     /// Takes `jac` as the kept Jacobian (row-major) and drops the factors of the old one.
     fn set_jacobian(&mut self, jac: &[[f64; N]; N]) {
         self.jac = SMatrix::from_fn(|i, j| jac[i][j]);
+        // (analysed on the known pattern when it covers J: once per pattern, not per J)
+        let cover = self.pattern.rows();
         match self.sparse.as_mut() {
-            Some(sp) => sp.rebuild(jac),
-            None if Sparse::<N>::supported() => self.sparse = Some(Sparse::new(jac)),
+            Some(sp) => sp.rebuild_within(jac, cover),
+            None if Sparse::<N>::supported() => {
+                let mut sp = Sparse::new(jac);
+                sp.rebuild_within(jac, cover);
+                self.sparse = Some(sp);
+            }
             None => {}
         }
         self.lu = Factors::None;
@@ -445,6 +461,8 @@ where
         w.factor(h);
     }
     let hg = h * GAMMA;
+    // (f_t = 0 exactly: `KnownPattern::estimate` writes it so)
+    let autonomous = sys.autonomous();
     for s in 0..4 {
         let f: &[f64; N] = if s == 0 {
             f0
@@ -455,7 +473,12 @@ where
             sys.rhs(ts, ytmp, fs).map_err(|m| (ts, m))?;
             fs
         };
-        stage_rhs(s, hg, h * hg * gamma_sum(s), f, &w.f_t, &mut w.k);
+        let ft = h * hg * gamma_sum(s);
+        if autonomous {
+            stage_rhs::<N, false>(s, hg, ft, f, &w.f_t, &mut w.k);
+        } else {
+            stage_rhs::<N, true>(s, hg, ft, f, &w.f_t, &mut w.k);
+        }
         if !w.solve_stage(s) {
             return Ok(Some(0));
         }
