@@ -16,6 +16,7 @@ mod scan;
 pub mod rosenbrock;
 pub mod settings;
 pub mod wmatrix;
+mod worder;
 
 pub use rkm::{Rkm, SolverError, Stats, Tolerances};
 
