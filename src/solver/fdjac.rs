@@ -1,6 +1,6 @@
 //! Forward-difference Jacobians for the stiff method ([`rosenbrock`](super::rosenbrock)):
 //! column by column ([`jacobian_fd`], N + 1 right-hand sides) or by groups of columns that
-//! share no row of a known pattern ([`jacobian_grouped`], one right-hand side per group).
+//! share no row of a known pattern ([`columns_grouped`], one right-hand side per group).
 //!
 //! **Grouping** (Curtis, Powell, Reid, "On the estimation of sparse Jacobian matrices",
 //! J. Inst. Maths Applics 13 (1974) 117–119): two columns whose non-zero rows are disjoint
@@ -110,30 +110,11 @@ pub fn column_groups<const N: usize>(rows: &[u64; N]) -> ([u64; N], usize) {
     (groups, n)
 }
 
-/// The forward-difference Jacobian of [`jacobian_fd`] estimated by the column groups of the
-/// pattern `rows` ([`column_groups`]; `N ≤ 64`): one right-hand side per group and one for
-/// `f_t`. Entries outside the pattern are 0. `Ok(false)` if a row outside a group's rows
-/// changed (a new entry; `jac` is then incomplete and the caller forms the full one).
-#[allow(clippy::too_many_arguments)]
-pub fn jacobian_grouped<S: System<N>, const N: usize>(
-    sys: &S,
-    t: f64,
-    y: &[f64; N],
-    f0: &[f64; N],
-    rows: &[u64; N],
-    jac: &mut [[f64; N]; N],
-    f_t: &mut [f64; N],
-    n_rhs: &mut u64,
-) -> Result<bool, String> {
-    if !columns_grouped(sys, (t, y, f0), rows, jac, n_rhs)? {
-        return Ok(false);
-    }
-    time_derivative(sys, t, y, f0, f_t, n_rhs)?;
-    Ok(true)
-}
-
-/// The columns of [`jacobian_grouped`] (one right-hand side per group), without `f_t`.
-/// The point is `(t, y, f(t, y))`.
+/// The columns of the forward-difference Jacobian of [`jacobian_fd`] estimated by the column
+/// groups of the pattern `rows` ([`column_groups`]; `N ≤ 64`): one right-hand side per group,
+/// without `f_t` ([`time_derivative`]). Entries outside the pattern are 0. `Ok(false)` if a
+/// row outside a group's rows changed (a new entry; `jac` is then incomplete and the caller
+/// forms the full one). The point is `(t, y, f(t, y))`.
 pub(super) fn columns_grouped<S: System<N>, const N: usize>(
     sys: &S,
     (t, y, f0): (f64, &[f64; N], &[f64; N]),
@@ -224,7 +205,8 @@ mod tests {
         let (groups, n) = column_groups(&rows);
         assert_eq!(&groups[..n], &[0b0011, 0b1100]);
         let (mut grouped, mut ft, mut n_grouped) = ([[0.0; 4]; 4], [0.0; 4], 0);
-        assert!(jacobian_grouped(&Four, t, &y, &f0, &rows, &mut grouped, &mut ft, &mut n_grouped).unwrap());
+        assert!(columns_grouped(&Four, (t, &y, &f0), &rows, &mut grouped, &mut n_grouped).unwrap());
+        time_derivative(&Four, t, &y, &f0, &mut ft, &mut n_grouped).unwrap();
         assert_eq!((n_full, n_grouped), (5, 3));
         // each row's change comes from its one perturbed column: the same differences
         assert_eq!(grouped, full);
@@ -238,7 +220,7 @@ mod tests {
         Four.rhs(t, &y, &mut f0).unwrap();
         // a pattern that lacks row 3 entirely (as if formed where y1 = 0 and y3 = 0)
         let rows = [0b0101, 0b0010, 0b1001, 0];
-        let (mut jac, mut ft, mut n) = ([[0.0; 4]; 4], [0.0; 4], 0);
-        assert!(!jacobian_grouped(&Four, t, &y, &f0, &rows, &mut jac, &mut ft, &mut n).unwrap());
+        let (mut jac, mut n) = ([[0.0; 4]; 4], 0);
+        assert!(!columns_grouped(&Four, (t, &y, &f0), &rows, &mut jac, &mut n).unwrap());
     }
 }
