@@ -21,6 +21,7 @@
 //! continues bit for bit.
 
 use super::fdjac::{columns_fd, columns_grouped, time_derivative};
+use super::wmatrix::nonzero_rows;
 use super::System;
 
 /// Refreshes after which the next is a full column-by-column estimate even without an event.
@@ -75,10 +76,9 @@ impl<const N: usize> KnownPattern<N> {
         } else {
             time_derivative(sys, t, y, f0, f_t, n_rhs)?;
         }
-        let grouped = N <= MAX_N
-            && !self.full_due
+        let grouped = !self.full_due
             && self.since_full < FULL_EVERY
-            && self.rows.iter().any(|&m| m != 0)
+            && self.rows().is_some()
             && columns_grouped(sys, (t, y, f0), &self.rows, jac, n_rhs)?;
         if grouped {
             self.since_full += 1;
@@ -86,12 +86,8 @@ impl<const N: usize> KnownPattern<N> {
         }
         columns_fd(sys, t, y, f0, jac, n_rhs)?;
         if N <= MAX_N {
-            for (mask, row) in self.rows.iter_mut().zip(jac.iter()) {
-                for (j, &v) in row.iter().enumerate() {
-                    if v != 0.0 {
-                        *mask |= 1 << j;
-                    }
-                }
+            for (mask, new) in self.rows.iter_mut().zip(nonzero_rows(jac)) {
+                *mask |= new;
             }
         }
         self.full_due = false;

@@ -219,14 +219,7 @@ impl<const N: usize> Sparse<N> {
     /// which leaves every dot product's value unchanged). Without a cover, or one that
     /// misses an entry of `J`, the analysis is of `J`'s own pattern.
     pub fn rebuild_within(&mut self, jac: &[[f64; N]; N], cover: Option<&[u64; N]>) {
-        let mut mask = [0u64; N];
-        for i in 0..N {
-            for j in 0..N {
-                if jac[i][j] != 0.0 {
-                    mask[i] |= 1 << j;
-                }
-            }
-        }
+        let mask = nonzero_rows(jac);
         let target = match cover {
             Some(c) if c.iter().zip(&mask).all(|(&c, &m)| m & !c == 0) => c,
             _ => &mask,
@@ -502,6 +495,20 @@ impl<const N: usize> Sparse<N> {
         let (a, b) = (usize::from(self.start[r]), usize::from(self.diag[r]));
         self.col[a..b].iter().map(|&k| self.order[usize::from(k)]).collect()
     }
+}
+
+/// The exactly non-zero entries of `jac` (row-major) by rows: row `i`'s columns as bits
+/// (`N ≤ 64`).
+pub(super) fn nonzero_rows<const N: usize>(jac: &[[f64; N]; N]) -> [u64; N] {
+    let mut mask = [0u64; N];
+    for i in 0..N {
+        for j in 0..N {
+            if jac[i][j] != 0.0 {
+                mask[i] |= 1 << j;
+            }
+        }
+    }
+    mask
 }
 
 /// `s − Σ lu[e] · z[col[e]]` over the slots `a .. b`, `e` ascending (one to three terms
