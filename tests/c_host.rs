@@ -10,6 +10,13 @@
 //! `scripts/build-fmu` packs (`ELECTRIC_SHIP_FMU`, default target/fmu/ElectricShip.fmu), so
 //! it is `#[ignore]`d in a plain `cargo test` (which builds no FMU) and run by `scripts/test`
 //! after the FMU is built: `cargo test --test c_host -- --ignored`.
+//!
+//! A second host (tests/c-host/reload.c) loads and unloads the library five times, one life
+//! cycle per load, as fmpy does at every `simulate_fmu`: whatever the library kept on the heap
+//! in its globals after the last instance was freed would be lost at each dlclose. Goal: 0
+//! bytes definitely and 0 bytes possibly lost (before the registries held no heap: 2,800 B
+//! definitely lost over five loads, 48 B of the GUID and 512 B of the list of the variables
+//! that affect the coefficients in use, per load).
 #![cfg(all(target_os = "linux", target_arch = "x86_64"))]
 
 use std::path::{Path, PathBuf};
@@ -38,8 +45,14 @@ fn library(dir: &Path) -> PathBuf {
 
 /// Compiles the host into `dir`; returns its path.
 fn build_host(dir: &Path) -> PathBuf {
-    let exe = dir.join("host");
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c-host/host.c");
+    build_c(dir, "host")
+}
+
+/// Compiles tests/c-host/`name`.c into `dir`, with the value references it uses; returns its
+/// path.
+fn build_c(dir: &Path, name: &str) -> PathBuf {
+    let exe = dir.join(name);
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/c-host/{name}.c"));
     let vr = |n: &str| find_by_name(n).unwrap_or_else(|| panic!("no variable {n}")).vr.to_string();
     let status = Command::new("cc")
         .args(["-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O1", "-g", "-Wall", "-Wextra", "-Werror"])
@@ -47,6 +60,8 @@ fn build_host(dir: &Path) -> PathBuf {
         .arg(format!("-DALPHA2_VR={}", vr("propulsion[2].alpha_set")))
         .arg(format!("-DMAX_STEPS_VR={}", vr("solver.max_steps")))
         .arg(format!("-DOUTPUT_VR={}", vr("ship.u")))
+        .arg(format!("-DBOOL_VR={}", vr("maneuver.start")))
+        .arg(format!("-DEFFECTIVE_VR={}", vr("effective.hull.C11")))
         .arg("-o")
         .arg(&exe)
         .arg(&src)
@@ -97,4 +112,40 @@ fn c_host_life_cycles_and_misuse_are_clean_under_valgrind() {
     }
     let summary: Vec<&str> = report.lines().filter(|l| l.contains("lost:") || l.contains("ERROR SUMMARY")).collect();
     eprintln!("valgrind: {}", summary.join(" | "));
+}
+
+#[test]
+#[ignore = "needs the built FMU: scripts/test runs it after scripts/build-fmu"]
+fn load_and_unload_five_times_loses_no_memory_under_valgrind() {
+    let dir = std::env::temp_dir().join(format!("electric-ship-c-reload-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    let lib = library(&dir);
+    let host = build_c(&dir, "reload");
+    let valgrind = Command::new("valgrind")
+        .args([
+            "--tool=memcheck",
+            "--leak-check=full",
+            "--show-leak-kinds=definite,possible",
+            "--errors-for-leak-kinds=definite,possible",
+            "--error-exitcode=99",
+        ])
+        .arg(&host)
+        .arg(&lib)
+        .arg(guid())
+        .arg("5")
+        .output()
+        .expect("valgrind not found: scripts/setup installs the Debian package valgrind");
+    let report = String::from_utf8_lossy(&valgrind.stdout).into_owned() + &String::from_utf8_lossy(&valgrind.stderr);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(report.contains("reload: 5 loads and unloads, 0 failures"), "{report}");
+    assert!(valgrind.status.success(), "valgrind found errors or leaks:\n{report}");
+    assert!(report.contains("ERROR SUMMARY: 0 errors"), "{report}");
+    if report.contains("LEAK SUMMARY") {
+        assert!(report.contains("definitely lost: 0 bytes in 0 blocks"), "{report}");
+        assert!(report.contains("possibly lost: 0 bytes in 0 blocks"), "{report}");
+    } else {
+        assert!(report.contains("All heap blocks were freed"), "{report}");
+    }
+    let summary: Vec<&str> = report.lines().filter(|l| l.contains("lost:") || l.contains("ERROR SUMMARY")).collect();
+    eprintln!("valgrind, 5 loads: {}", summary.join(" | "));
 }

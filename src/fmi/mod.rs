@@ -72,13 +72,22 @@ impl Fnv128 {
     }
 }
 
-/// The GUID of this FMU (see the module documentation), computed once per process.
+/// The GUID of this FMU (see the module documentation), computed once per process. Only
+/// its 128 bits are kept, in the library's static memory, not a heap `String`: a host that
+/// unloads the library (dlclose, as fmpy does after every simulation) would lose a heap block
+/// held by a global (docs/fmi-reference.md, "Memory").
 pub fn guid() -> String {
-    static GUID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    GUID.get_or_init(compute_guid).clone()
+    static GUID: std::sync::OnceLock<u128> = std::sync::OnceLock::new();
+    format_guid(*GUID.get_or_init(compute_guid))
 }
 
-fn compute_guid() -> String {
+/// The braced text form `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` of a GUID's bits.
+fn format_guid(x: u128) -> String {
+    let s = format!("{x:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &s[0..8], &s[8..12], &s[12..16], &s[16..20], &s[20..32])
+}
+
+fn compute_guid() -> u128 {
     let mut h = Fnv128(Fnv128::OFFSET);
     h.str(MODEL_IDENTIFIER);
     h.bytes(&snapshot::FORMAT_VERSION.to_le_bytes());
@@ -107,8 +116,7 @@ fn compute_guid() -> String {
     x |= 0x8_u128 << 76;
     x &= !(0x3_u128 << 62);
     x |= 0x2_u128 << 62;
-    let s = format!("{x:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &s[0..8], &s[8..12], &s[12..16], &s[16..20], &s[20..32])
+    x
 }
 
 #[cfg(test)]

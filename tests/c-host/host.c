@@ -4,7 +4,7 @@
  *
  * Usage: host <path of the .so> <GUID> [cycles]
  * Exit status: 0 when every call returned what it should, 1 otherwise (each miss printed).
- * The library is not dlclose'd: a Rust cdylib keeps its process-wide statics to the end. */
+ * The library is not dlclose'd here; reload.c loads and unloads it (memcheck of the unload). */
 #include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>

@@ -67,22 +67,28 @@ pub fn affects(v: &Var) -> bool {
 /// one field of [`Data`] (`setter_writes_the_field_the_getter_reads`, variables/tests.rs), so
 /// any other value changes that field; `vessel.preset` replaces the parameters and so changes
 /// the key. (The setters therefore must not call [`Var::set`], which asks this list.)
+///
+/// The list is kept in a fixed array in the library's static memory, not on the heap: a host
+/// that unloads the library (dlclose) would otherwise lose a heap block held by a global at
+/// every load (docs/fmi-reference.md, "Memory").
 pub fn affecting() -> &'static [u32] {
-    static AFFECTING: OnceLock<Vec<u32>> = OnceLock::new();
-    AFFECTING.get_or_init(|| {
+    static AFFECTING: OnceLock<([u32; VARIABLES.len()], usize)> = OnceLock::new();
+    let (vrs, n) = AFFECTING.get_or_init(|| {
         let d0 = Data::default();
         let k0 = Key::of(&d0.params);
-        VARIABLES
-            .iter()
-            .filter(|v| v.is_settable())
-            .filter(|v| {
-                let mut d = d0;
-                v.write(&mut d, other(v.get(&d0)));
-                Key::of(&d.params) != k0
-            })
-            .map(|v| v.vr)
-            .collect()
-    })
+        let mut vrs = [0u32; VARIABLES.len()];
+        let mut n = 0;
+        for v in VARIABLES.iter().filter(|v| v.is_settable()) {
+            let mut d = d0;
+            v.write(&mut d, other(v.get(&d0)));
+            if Key::of(&d.params) != k0 {
+                vrs[n] = v.vr;
+                n += 1;
+            }
+        }
+        (vrs, n)
+    });
+    &vrs[..*n]
 }
 
 /// A value of the same type other than `x`.
