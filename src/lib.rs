@@ -11,6 +11,7 @@
 
 pub mod fmi;
 pub mod model;
+pub mod numfmt;
 pub mod scenario;
 pub mod solver;
 pub mod units;

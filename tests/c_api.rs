@@ -464,3 +464,75 @@ fn debug_logging_categories() {
     assert_eq!(unsafe { fmi2SetDebugLogging(f.c, FMI2_TRUE, 1, nul.as_ptr()) }, ERROR);
     assert!(f.last(Status::Error).contains("categories[0] is NULL"));
 }
+
+#[test]
+fn small_steps_that_advance_t_are_taken() {
+    // Started at t = 100 (fmi2SetupExperiment's startTime), propulsion running.
+    let f = Fmu::new("small");
+    ok(unsafe { fmi2SetupExperiment(f.c, FMI2_FALSE, 0.0, 100.0, FMI2_FALSE, 0.0) });
+    ok(f.set_real(&["propulsion[1].alpha_set"], &[0.5]));
+    unsafe {
+        ok(fmi2EnterInitializationMode(f.c));
+        ok(fmi2ExitInitializationMode(f.c));
+    }
+    ok(f.step(100.0, 0.5));
+    let w0 = f.get_real("propulsion[1].omega_pu");
+    // A step of 1e-12 at t = 100.5 (was refused: "does not advance t"): taken exactly.
+    ok(f.step(100.5, 1e-12));
+    assert_eq!(f.last_successful_time(), 100.5 + 1e-12);
+    let w1 = f.get_real("propulsion[1].omega_pu");
+    // one sub-step of 1e-12 s: the state moves by its rate times 1e-12 s, nothing more
+    assert!((w1 - w0).abs() < 1e-9 && w1.is_finite(), "{w0} -> {w1}");
+    // The step back onto the decimal grid lands on it.
+    ok(f.step(100.5 + 1e-12, 0.1 - 1e-12));
+    assert_eq!(f.last_successful_time(), 100.6);
+    // Below the resolution of t: an empty step, a warning (in %g form), the instance goes on.
+    assert_eq!(f.step(100.6, 1e-300), WARNING);
+    let msg = f.last(Status::Warning);
+    assert!(msg.contains("communicationStepSize = 1e-300 s is below the resolution of t = 100.6 s"), "{msg}");
+    assert!(msg.len() < 200, "{msg}");
+    assert_eq!(f.last_successful_time(), 100.6);
+    ok(f.step(100.6, 0.1));
+    assert_eq!(f.last_successful_time(), 100.7);
+    // At t = 1: h = 1e-15 (refused before, while 1e-12 was accepted).
+    let g = Fmu::new("small1");
+    g.init();
+    ok(g.step(0.0, 1.0));
+    ok(g.step(1.0, 1e-15));
+    assert_eq!(g.last_successful_time(), 1.0 + 1e-15);
+    assert!(1.0 + 1e-15 > 1.0);
+    // At t = 0 even 1e-300 advances t.
+    let z = Fmu::new("small0");
+    z.init();
+    ok(z.step(0.0, 1e-300));
+    assert_eq!(z.last_successful_time(), 1e-300);
+    // Refusals print numbers in %g form too.
+    assert_eq!(z.step(1e-300, -1e-300), ERROR);
+    let msg = z.last(Status::Error);
+    assert!(msg.contains("communicationStepSize = -1e-300 s: must be finite and > 0"), "{msg}");
+}
+
+#[test]
+fn set_boolean_refuses_values_other_than_true_and_false() {
+    let f = Fmu::new("bool");
+    f.init();
+    let vrs = [vr("maneuver.start"), vr("genset[1].trip_cmd")];
+    for bad in [2, -1, i32::MAX] {
+        assert_eq!(unsafe { fmi2SetBoolean(f.c, vrs.as_ptr(), 2, [FMI2_FALSE, bad].as_ptr()) }, ERROR, "{bad}");
+        let msg = f.last(Status::Error);
+        assert!(
+            msg.contains(&format!("value[1] = {bad} for genset[1].trip_cmd"))
+                && msg.contains("must be fmi2True (1) or fmi2False (0)"),
+            "{msg}"
+        );
+        unsafe { ok(fmi2Reset(f.c)) };
+        f.init();
+    }
+    // nothing of a refused batch is written; true and false are accepted
+    let mut out = [7, 7];
+    ok(unsafe { fmi2GetBoolean(f.c, vrs.as_ptr(), 2, out.as_mut_ptr()) });
+    assert_eq!(out, [FMI2_FALSE, FMI2_FALSE]);
+    ok(unsafe { fmi2SetBoolean(f.c, vrs.as_ptr(), 2, [FMI2_TRUE, FMI2_FALSE].as_ptr()) });
+    ok(unsafe { fmi2GetBoolean(f.c, vrs.as_ptr(), 2, out.as_mut_ptr()) });
+    assert_eq!(out, [FMI2_TRUE, FMI2_FALSE]);
+}

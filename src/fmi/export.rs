@@ -454,7 +454,9 @@ pub unsafe extern "C" fn fmi2SetInteger(
     }
 }
 
-/// `fmi2SetBoolean`: any non-zero value is true.
+/// `fmi2SetBoolean`: every value must be `fmi2True` (1) or `fmi2False` (0); any other
+/// integer is refused (`fmi2Error`, naming the element and the variable) and nothing of the
+/// batch is written.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(
     c: fmi2Component,
@@ -466,7 +468,15 @@ pub unsafe extern "C" fn fmi2SetBoolean(
         with_instance(c, Function::SetBoolean, |inst| {
             let vrs = in_slice(vr, nvr, "vr[]")?;
             let vals = in_slice(value, nvr, "value[]")?;
-            inst.set(vrs, Kind::Boolean, |i| Value::Boolean(vals[i] != FMI2_FALSE))
+            if let Some(i) = vals.iter().position(|&b| b != FMI2_TRUE && b != FMI2_FALSE) {
+                let name = super::variables::find(vrs[i]).map_or("an unknown variable", |v| v.name);
+                return Err(Failure::error(format!(
+                    "value refused: value[{i}] = {} for {name} (value reference {}): an fmi2Boolean must be \
+                     fmi2True ({FMI2_TRUE}) or fmi2False ({FMI2_FALSE})",
+                    vals[i], vrs[i]
+                )));
+            }
+            inst.set(vrs, Kind::Boolean, |i| Value::Boolean(vals[i] == FMI2_TRUE))
         })
     }
 }

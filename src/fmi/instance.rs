@@ -14,7 +14,8 @@ use crate::model::{grid, Plant, StateVec, N_STATES};
 
 use super::logging::{LogCategory, Logger};
 use crate::solver::{Method, Rkm, SolverError, Tolerances};
-use super::stepping::snap_time;
+use super::stepping::{step_end, StepEnd};
+use crate::numfmt::G;
 use super::state::{ModelState, Function};
 use super::types::{Failure, FmiResult, Status, StatusKind};
 use super::variables::{self, Causality, Data, Kind, Value, Var, Variability};
@@ -343,33 +344,36 @@ impl Instance {
     /// `fmi2DoStep`: integrates from the instance time over `h` seconds with the inputs
     /// held. The communication point must equal the instance time within
     /// [`time_tolerance`] (it is then snapped to it); the end of the step is snapped by
-    /// [`snap_time`] and the work bounded by `solver.max_steps` (see `stepping.rs`).
+    /// [`step_end`](super::stepping::step_end) and the work bounded by `solver.max_steps` (see `stepping.rs`).
     pub fn do_step(&mut self, current: f64, h: f64) -> FmiResult {
         let t = self.core.time;
         if !current.is_finite() || (current - t).abs() > time_tolerance(t) {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint = {current} s does not match the instance time t = {t} s (tolerance {} s)",
-                time_tolerance(t)
+                "currentCommunicationPoint = {} s does not match the instance time t = {} s (tolerance {} s)",
+                G(current),
+                G(t),
+                G(time_tolerance(t))
             )));
         }
         if !(h > 0.0 && h.is_finite()) {
-            return Err(Failure::error(format!("communicationStepSize = {h} s: must be finite and > 0")));
+            return Err(Failure::error(format!("communicationStepSize = {} s: must be finite and > 0", G(h))));
         }
-        // the host's rounding of its step does not reach the integrator (stepping.rs)
-        let mut t_end = snap_time(t + h);
-        if t_end <= t {
-            return Err(Failure::error(format!("communicationStepSize = {h} s does not advance t = {t} s")));
-        }
-        if let Some(stop) = self.core.stop_time {
-            if t_end > stop + time_tolerance(stop) {
-                return Err(Failure::error(format!(
-                    "the step from t = {t} s over {h} s ends at {t_end} s, beyond stopTime = {stop} s"
-                )));
+        // the host's rounding of its step does not reach the integrator; a step too small for
+        // a snap is taken as it is (stepping.rs)
+        let stop = self.core.stop_time.map(|s| (s, time_tolerance(s)));
+        let t_end = match step_end(t, h, stop).map_err(Failure::error)? {
+            StepEnd::At(t_end) => t_end,
+            StepEnd::Empty => {
+                let message = format!(
+                    "fmi2DoStep: communicationStepSize = {} s is below the resolution of t = {} s (t + h == t in \
+                     double precision): the step is empty, time and state held",
+                    G(h),
+                    G(t)
+                );
+                self.logger.log(Status::Warning, LogCategory::StatusWarning, &message);
+                return Ok(Status::Warning);
             }
-            if (t_end - stop).abs() <= time_tolerance(stop) {
-                t_end = stop;
-            }
-        }
+        };
         self.log_supply_change();
         let core = &mut self.core;
         let Some(plant) = core.plant.as_mut() else {
@@ -398,8 +402,8 @@ impl Instance {
                         Status::Ok,
                         LogCategory::Solver,
                         &format!(
-                            "fmi2DoStep: t = {t} s -> {t_end} s: {} accepted, {} rejected sub-steps, {} rhs calls, {} events, last h = {} s",
-                            stats.n_accepted, stats.n_rejected, stats.n_rhs, stats.n_events, stats.h_last
+                            "fmi2DoStep: t = {} s -> {} s: {} accepted, {} rejected sub-steps, {} rhs calls, {} events, last h = {} s",
+                            G(t), G(t_end), stats.n_accepted, stats.n_rejected, stats.n_rhs, stats.n_events, G(stats.h_last)
                         ),
                     );
                 }
@@ -416,8 +420,11 @@ impl Instance {
                 core.terminated = true;
                 core.last_step = Status::Discard;
                 Err(Failure::discard(format!(
-                    "integration from t = {t} s to {t_end} s failed: {e}{bound}; the slave stopped at t = {t_now} s \
-                     (fmi2LastSuccessfulTime) and asks to terminate (fmi2Terminated)"
+                    "integration from t = {} s to {} s failed: {e}{bound}; the slave stopped at t = {} s \
+                     (fmi2LastSuccessfulTime) and asks to terminate (fmi2Terminated)",
+                    G(t),
+                    G(t_end),
+                    G(t_now)
                 )))
             }
         }

@@ -39,6 +39,28 @@
 //!    (another, equally valid sequence of sub-steps), the size of the differences the
 //!    rounding used to cause between hosts.
 
+//!
+//! # Small steps
+//! Masters take short steps to land on event times. Every `h > 0` with `t + h > t` (in
+//! double precision: the host's own sum) is accepted ([`step_end`]):
+//! 1. a snap (to the decimal grid or to the stop time) that would move the end of the step by
+//!    more than [`SNAP_MAX_SHARE`] of `h` is not made — the end is then `t + h` as the host
+//!    computes it. At t = 100 a step of 1e-12 ends at 100.000000000001 (the decimal snap's
+//!    window there is 64 units in the last place, 1.4e-12, and used to pull the end back to
+//!    100: the step was refused as not advancing t); at t = 1 a step of 1e-15 ends at
+//!    1.000000000000001;
+//! 2. the integrator takes an interval shorter than its step proposal in one sub-step of
+//!    exactly that length (docs/model.md §16, "landing on t_end"), an explicit
+//!    Runge–Kutta–Merson step (or one Rosenbrock step), and keeps its proposal for the next
+//!    call: a step of 1e-12 s costs one sub-step and moves the state by its derivative times
+//!    1e-12 s;
+//! 3. an `h` so small that `t + h == t` (below half a unit in the last place of t, e.g. 1e-300
+//!    at t = 100) does not advance the time, for the host either: the call returns
+//!    `fmi2Warning` with a log line saying so, the time and the state are held, the instance
+//!    carries on ([`StepEnd::Empty`]).
+
+use crate::numfmt::G;
+
 /// Default of `solver.max_steps` (see the module documentation for the choice).
 pub const DEFAULT_MAX_STEPS: i32 = 100_000;
 
@@ -64,6 +86,42 @@ impl Default for StepLimit {
     fn default() -> Self {
         StepLimit { max_steps: DEFAULT_MAX_STEPS }
     }
+}
+
+/// Largest share of the step `h` by which a snap may move the end of a step (decimal grid or
+/// stop time); a snap that would move it further is not made ("Small steps" above).
+pub const SNAP_MAX_SHARE: f64 = 1e-3;
+
+/// Where a communication step ends.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepEnd {
+    /// At this time (> t).
+    At(f64),
+    /// Nowhere: `t + h == t` in double precision, the step is empty.
+    Empty,
+}
+
+/// The end of the step from `t` over `h` (finite, > 0): [`snap_time`]`(t + h)`, or the stop
+/// time when `t + h` lies within `stop_tolerance` of it, each only if it moves the end by at
+/// most [`SNAP_MAX_SHARE`]` · h` and stays after `t`; else `t + h` itself. `Err` (the message)
+/// when the end lies beyond `stop + stop_tolerance`.
+pub fn step_end(t: f64, h: f64, stop: Option<(f64, f64)>) -> Result<StepEnd, String> {
+    let raw = t + h;
+    if raw <= t {
+        return Ok(StepEnd::Empty);
+    }
+    let near = |c: f64| c > t && (c - raw).abs() <= SNAP_MAX_SHARE * h;
+    let snapped = snap_time(raw);
+    let mut end = if near(snapped) { snapped } else { raw };
+    if let Some((stop, tol)) = stop {
+        if end > stop + tol {
+            return Err(format!("the step from t = {} s over {} s ends at {} s, beyond stopTime = {} s", G(t), G(h), G(end), G(stop)));
+        }
+        if (end - stop).abs() <= tol && near(stop) {
+            end = stop;
+        }
+    }
+    Ok(StepEnd::At(end))
 }
 
 /// The time `t` (s) snapped to the nearest decimal of at most [`SNAP_DIGITS`] significant
@@ -121,5 +179,36 @@ mod tests {
         }
         assert_eq!(snap_time(0.0), 0.0);
         assert!(snap_time(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn every_step_that_advances_t_is_taken() {
+        // The cases: at t = 100 a step of 1e-12 was snapped back to 100, at t = 1 one
+        // of 1e-15 to 1 (and both refused as not advancing t).
+        assert_eq!(step_end(100.0, 1e-12, None), Ok(StepEnd::At(100.0 + 1e-12)));
+        assert!(100.0 + 1e-12 > 100.0);
+        assert_eq!(step_end(1.0, 1e-15, None), Ok(StepEnd::At(1.0 + 1e-15)));
+        assert_eq!(step_end(0.0, 1e-300, None), Ok(StepEnd::At(1e-300)));
+        // Below the resolution of t: empty.
+        assert_eq!(step_end(100.0, 1e-300, None), Ok(StepEnd::Empty));
+        assert_eq!(step_end(1.0, 1e-17, None), Ok(StepEnd::Empty));
+        // The host's rounding is still snapped away: 50 steps of 0.1 land on 5.
+        let mut t = 0.0;
+        for _ in 0..50 {
+            let StepEnd::At(e) = step_end(t, 0.1, None).unwrap() else { panic!("empty") };
+            t = e;
+        }
+        assert_eq!(t, 5.0);
+        // A tiny step off the grid, then the step back onto it.
+        let StepEnd::At(e) = step_end(100.0, 1e-12, None).unwrap() else { panic!("empty") };
+        assert_eq!(step_end(e, 0.1 - 1e-12, None), Ok(StepEnd::At(100.1)));
+        // The stop time: snapped to within its tolerance, refused beyond it, and a tiny step
+        // at the stop time is not pulled back onto it.
+        assert_eq!(step_end(0.5, 0.5 + 1e-12, Some((1.0, 1e-9))), Ok(StepEnd::At(1.0)));
+        assert!(step_end(0.0, 1.5, Some((1.0, 1e-9))).unwrap_err().contains("beyond stopTime = 1 s"));
+        assert_eq!(step_end(1.0, 1e-12, Some((1.0, 1e-9))), Ok(StepEnd::At(1.0 + 1e-12)));
+        // A tiny step just before the stop time is not stretched to it.
+        let before = 1.0 - 1e-10;
+        assert_eq!(step_end(before, 1e-13, Some((1.0, 1e-9))), Ok(StepEnd::At(before + 1e-13)));
     }
 }

@@ -357,7 +357,7 @@ impl Var {
         let x = match v {
             Value::Real(x) => {
                 if !x.is_finite() {
-                    return Err(format!("{} = {x}: not a finite number", self.name));
+                    return Err(format!("{} = {}: not a finite number", self.name, G(x)));
                 }
                 x
             }
@@ -366,12 +366,12 @@ impl Var {
         };
         if let Some(lo) = self.min {
             if x < lo {
-                return Err(format!("{} = {x}: below the declared min = {lo}", self.name));
+                return Err(format!("{} = {}: below the declared min = {}", self.name, G(x), G(lo)));
             }
         }
         if let Some(hi) = self.max {
             if x > hi {
-                return Err(format!("{} = {x}: above the declared max = {hi}", self.name));
+                return Err(format!("{} = {}: above the declared max = {}", self.name, G(x), G(hi)));
             }
         }
         Ok(())
@@ -425,6 +425,7 @@ fn defaults() -> &'static Data {
     DEFAULTS.get_or_init(Data::default)
 }
 
+use crate::numfmt::G;
 pub use crate::units::{M_PER_S_TO_KN, RAD_PER_S_TO_RPM, RAD_TO_DEG, RPM_TO_RAD_PER_S};
 
 #[cfg(test)]
