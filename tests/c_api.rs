@@ -500,7 +500,6 @@ fn small_steps_that_advance_t_are_taken() {
     ok(g.step(0.0, 1.0));
     ok(g.step(1.0, 1e-15));
     assert_eq!(g.last_successful_time(), 1.0 + 1e-15);
-    assert!(1.0 + 1e-15 > 1.0);
     // At t = 0 even 1e-300 advances t.
     let z = Fmu::new("small0");
     z.init();

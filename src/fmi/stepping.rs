@@ -186,7 +186,6 @@ mod tests {
         // The cases: at t = 100 a step of 1e-12 was snapped back to 100, at t = 1 one
         // of 1e-15 to 1 (and both refused as not advancing t).
         assert_eq!(step_end(100.0, 1e-12, None), Ok(StepEnd::At(100.0 + 1e-12)));
-        assert!(100.0 + 1e-12 > 100.0);
         assert_eq!(step_end(1.0, 1e-15, None), Ok(StepEnd::At(1.0 + 1e-15)));
         assert_eq!(step_end(0.0, 1e-300, None), Ok(StepEnd::At(1e-300)));
         // Below the resolution of t: empty.
