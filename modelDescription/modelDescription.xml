@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{068056e5-310f-8eaa-b288-ee3d5b7cc094}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{6a07cefc-fdbf-8c98-b035-e3391b7c940a}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -117,11 +117,11 @@
     <ScalarVariable name="maneuver.start" valueReference="110" description="Marks the start of the maneuver that the maneuver.* indicators measure" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="grid.U_pu" valueReference="111" description="External grid: bus voltage magnitude, per unit of the plant&apos;s rated voltage genset.U_rated (used when grid.external); below grid.U_min the supply counts as lost" causality="input" variability="continuous">
-      <Real unit="1" min="0" max="1.5" start="1"/>
+    <ScalarVariable name="grid.U_pu" valueReference="111" description="External grid: bus voltage magnitude, per unit of the plant&apos;s rated voltage genset.U_rated (used when grid.external); any finite value &gt;= 0: below grid.U_min or above 1.5 the supply counts as lost (drives blocked, thruster starters dropped out; docs/grid-coupling.md section 4)" causality="input" variability="continuous">
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="grid.f_pu" valueReference="112" description="External grid: bus frequency, per unit of the plant&apos;s rated frequency genset.f_rated (used when grid.external)" causality="input" variability="continuous">
-      <Real unit="1" min="0.8" max="1.2" start="1"/>
+    <ScalarVariable name="grid.f_pu" valueReference="112" description="External grid: bus frequency, per unit of the plant&apos;s rated frequency genset.f_rated (used when grid.external); any finite value &gt;= 0: outside [0.8, 1.2] the supply counts as lost (docs/grid-coupling.md section 4)" causality="input" variability="continuous">
+      <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="plant.hotel_scale" valueReference="150" description="Scale of the hotel load: hotel admittance = hotel_scale * (plant.P_hotel - j plant.Q_hotel) / U_r^2 (constant impedance); a step of it is a load step" causality="input" variability="continuous">
       <Real unit="1" min="0" max="10" start="1"/>

@@ -249,7 +249,7 @@ impl World {
             return;
         }
         let allowed: &[fmi2Status] = match f {
-            F::DoStep => &[OK, DISCARD, ERROR],
+            F::DoStep => &[OK, WARNING, DISCARD, ERROR], // WARNING: an empty step (h below the resolution of t)
             F::SetDebugLogging => &[OK, WARNING, ERROR],
             _ => &[OK, ERROR],
         };
@@ -416,6 +416,13 @@ impl World {
             if t + h > stop * (1.0 + 1e-9) + 1e-9 {
                 assert_eq!(st, ERROR, "a step beyond stopTime {stop} must be refused");
             }
+        }
+        if st == WARNING {
+            // only an empty step warns (external grid off): h below the resolution of t
+            let mut t_new = f64::NAN;
+            assert_eq!(unsafe { fmi2GetRealStatus(self.insts[i].c, 2, &mut t_new) }, OK);
+            assert!(t + h == t && t_new == t, "a warning from fmi2DoStep({point}, {h}) at t = {t} -> {t_new}");
+            return st;
         }
         if st == OK {
             let mut t_new = f64::NAN;

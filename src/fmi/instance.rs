@@ -15,6 +15,7 @@ use crate::model::{grid, Plant, StateVec, N_STATES};
 use super::logging::{LogCategory, Logger};
 use crate::solver::{Method, Rkm, SolverError, Tolerances};
 use super::stepping::{step_end, StepEnd};
+use super::supply_log;
 use crate::numfmt::G;
 use super::state::{ModelState, Function};
 use super::types::{Failure, FmiResult, Status, StatusKind};
@@ -113,9 +114,10 @@ pub struct Instance {
     pub resource_dir: Option<PathBuf>,
     /// The FMU state.
     pub core: Core,
-    /// External grid: the supply state (lost?) last reported in the log, so that a loss and
-    /// a return of the supply are logged once each. Part of the log, not of the FMU state.
-    supply_logged: bool,
+    /// External grid: the supply state (the reason it is lost, if it is) last reported in the
+    /// log, so that a loss, a change of its reason and a return of the supply are logged once
+    /// each. Part of the log, not of the FMU state.
+    supply_logged: Option<grid::Fault>,
     /// The FMU states this instance handed out and the host has not freed, by the serial
     /// number of their handle (`registry`); freed with the instance.
     pub states: HashMap<u64, Core>,
@@ -128,7 +130,7 @@ impl Instance {
             logger,
             resource_dir,
             core: Core::default(),
-            supply_logged: false,
+            supply_logged: None,
             states: HashMap::new(),
         }
     }
@@ -236,9 +238,8 @@ impl Instance {
         self.core.last_step = Status::Ok;
         self.core.mode = ModelState::StepComplete;
         self.log_event(&format!("fmi2ExitInitializationMode: initialized at t = {} s", self.core.time));
-        self.supply_logged = false;
-        self.log_supply_change();
-        Ok(Status::Ok)
+        self.supply_logged = None;
+        Ok(self.log_supply_change("fmi2ExitInitializationMode"))
     }
 
     /// `fmi2Terminate`.
@@ -374,7 +375,7 @@ impl Instance {
                 return Ok(Status::Warning);
             }
         };
-        self.log_supply_change();
+        let supply_status = self.log_supply_change("fmi2DoStep");
         let core = &mut self.core;
         let Some(plant) = core.plant.as_mut() else {
             return Err(Failure::error("no plant in state stepComplete (internal error)"));
@@ -407,7 +408,7 @@ impl Instance {
                         ),
                     );
                 }
-                Ok(Status::Ok)
+                Ok(supply_status)
             }
             Err(e) => {
                 let bound = if matches!(e, SolverError::TooManySteps { .. }) {
@@ -430,26 +431,28 @@ impl Instance {
         }
     }
 
-    /// External grid: logs (category `logEvents`) a loss or a return of the supply when the
-    /// inputs held for the next step change it (docs/grid-coupling.md).
-    fn log_supply_change(&mut self) {
+    /// External grid: logs a loss, a change of the reason or a return of the supply when the
+    /// inputs held for the next step change it (docs/grid-coupling.md §4): an under-voltage
+    /// (a dip below `grid.U_min`, a dead bus) in category `logEvents`; a value outside the
+    /// plant's working range (over-voltage, frequency outside [0.8, 1.2]) as a warning
+    /// (`logStatusWarning`), and then the step returns `fmi2Warning`: the models are not
+    /// valid there, the drives are disconnected as on a loss of supply. Returns the status;
+    /// `function` prefixes the warning.
+    fn log_supply_change(&mut self, function: &str) -> Status {
         let g = self.core.data.params.grid;
         let (u, f) = (self.core.data.inputs.grid_u_pu, self.core.data.inputs.grid_f_pu);
-        let lost = self.core.plant.is_some() && g.external && grid::supply(&g, u, f).lost;
-        if lost == self.supply_logged {
-            return;
+        let fault = if self.core.plant.is_some() && g.external { grid::supply(&g, u, f).fault } else { None };
+        if fault == self.supply_logged {
+            return Status::Ok;
         }
-        self.supply_logged = lost;
-        let (t, u_min) = (self.core.time, g.u_min_pu);
-        let message = if lost {
-            format!(
-                "t = {t} s: external supply lost: grid.U_pu = {u} < grid.U_min = {u_min}: converters blocked \
-                 (flying restart on return), thruster starters dropped out, pms.blackout"
-            )
+        self.supply_logged = fault;
+        let (status, message) = supply_log::message(&g, fault, self.core.time, u, f);
+        if status == Status::Ok {
+            self.log_event(&message);
         } else {
-            format!("t = {t} s: external supply restored: grid.U_pu = {u} >= grid.U_min = {u_min}")
-        };
-        self.log_event(&message);
+            self.logger.log(status, LogCategory::StatusWarning, &format!("{function}: {message}"));
+        }
+        status
     }
 
     // ---------------------------------------------------------------- status

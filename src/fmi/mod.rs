@@ -30,6 +30,7 @@ pub mod registry;
 pub mod preset;
 pub mod snapshot;
 pub mod stepping;
+pub mod supply_log;
 pub mod state;
 pub mod types;
 pub mod osp;

@@ -13,10 +13,14 @@
 //!   three-phase load, per phase of the star equivalent, so that with the line-to-line
 //!   voltage U (V) `P = G U²` and `Q = B U²`; B > 0 inductive.
 //!
-//! Bad supply values (docs/grid-coupling.md): NaN/∞, a negative voltage, a voltage above
-//! [`U_MAX_PU`] and a frequency outside [[`F_MIN_PU`], [`F_MAX_PU`]] are refused by the FMU's
-//! declared ranges (fmi2Error, logged with the value); a voltage below [`Params::u_min_pu`]
-//! (U = 0 included) is *handled* as a loss of supply: see [`Supply`].
+//! Supply values (docs/grid-coupling.md §4): the FMU refuses only what is not a voltage or a
+//! frequency at all (NaN, ±∞, negative). Every finite value ≥ 0 reaches the model and is
+//! classified by [`supply`]: below [`Params::u_min_pu`] (U = 0 included) the supply is lost
+//! by under-voltage; above [`U_MAX_PU`] or with a frequency outside
+//! [[`F_MIN_PU`], [`F_MAX_PU`]] it is abnormal — outside the range in which the plant's
+//! drives and the quasi-stationary models work — and the drives' protection disconnects them
+//! exactly as on a loss of supply ([`Fault`]). The hotel load, an impedance, stays on and
+//! draws `G U²` at the voltage given; `bus.U_pu`, `bus.f` report the values given.
 //!
 //! The supply state depends on the held input only, so it changes at communication points,
 //! never inside an integration sub-step: the discontinuous law below needs no event location.
@@ -25,18 +29,57 @@ use super::complex::C64;
 use super::error::ModelError;
 use crate::units::Bases;
 
-/// Lowest accepted bus frequency, per unit of rated frequency (declared `min` of
-/// `grid.f_pu`). The class rules' transient band is ±10 % and the under-frequency protection
-/// of a ship's sets acts at −5 … −10 %, so ±20 % leaves the protection room to act while
-/// the quasi-stationary models stay valid (the hotel load is a constant impedance at rated
-/// frequency: its reactance error is |f − 1|).
+/// Lowest bus frequency at which the drives stay connected, per unit of rated frequency.
+/// The class rules' transient band is ±10 % and the under-frequency protection of a ship's
+/// sets acts at −5 … −10 %, so ±20 % leaves that protection room to act while the
+/// quasi-stationary models stay valid (the hotel load is a constant impedance at rated
+/// frequency: its reactance error is |f − 1|); below it the supply counts as lost
+/// ([`Fault::UnderFrequency`]).
 pub const F_MIN_PU: f64 = 0.8;
-/// Highest accepted bus frequency, per unit (declared `max` of `grid.f_pu`).
+/// Highest bus frequency at which the drives stay connected, per unit
+/// ([`Fault::OverFrequency`] above).
 pub const F_MAX_PU: f64 = 1.2;
-/// Highest accepted bus voltage, per unit of rated voltage (declared `max` of `grid.U_pu`):
-/// the machine models have no magnetic saturation, so a voltage far above rated gives
-/// unphysical currents; class rules' transient band is −15 %/+20 %.
+/// Highest bus voltage at which the drives stay connected, per unit of rated voltage: the
+/// machine models have no magnetic saturation, so a voltage far above rated gives unphysical
+/// currents; class rules' transient band is −15 %/+20 %, a drive's DC-link over-voltage trip
+/// lies at 1.2–1.35 of nominal. Above it the supply counts as lost ([`Fault::OverVoltage`]).
 pub const U_MAX_PU: f64 = 1.5;
+
+/// Why the external supply counts as lost.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fault {
+    /// `U < grid.U_min` (U = 0 included): the drives' under-voltage trip, within the plant's
+    /// working range (a dip or a dead bus).
+    UnderVoltage,
+    /// `U > U_MAX_PU`: the drives' DC-link over-voltage trip, the feeders' over-voltage
+    /// protection; outside the working range.
+    OverVoltage,
+    /// `f < F_MIN_PU` with the voltage present: outside the working range.
+    UnderFrequency,
+    /// `f > F_MAX_PU` with the voltage present: outside the working range.
+    OverFrequency,
+    /// A value that is not a finite number (the FMU refuses these before they get here).
+    NotFinite,
+}
+
+impl Fault {
+    /// Is the value outside the range the plant is built to work in (not a mere dip below
+    /// `grid.U_min`)? The FMU logs such a supply as a warning.
+    pub fn out_of_range(self) -> bool {
+        !matches!(self, Fault::UnderVoltage)
+    }
+
+    /// What trips, for the log.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Fault::UnderVoltage => "under-voltage",
+            Fault::OverVoltage => "over-voltage beyond the working range",
+            Fault::UnderFrequency => "under-frequency beyond the working range",
+            Fault::OverFrequency => "over-frequency beyond the working range",
+            Fault::NotFinite => "not a finite number",
+        }
+    }
+}
 
 /// Parameters of the external-grid coupling.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -69,18 +112,19 @@ impl Params {
 
 /// The state of the external supply for one communication step.
 ///
-/// `lost` (U < U_min, or U not a number): the supply is gone for the drives —
+/// `lost` (a [`Fault`]: U < U_min, U > [`U_MAX_PU`], f outside [[`F_MIN_PU`], [`F_MAX_PU`]],
+/// or not a number): the supply is gone for the drives —
 /// * the converters block their inverters (no voltage to the propulsion motors, no power
 ///   drawn) and keep their output frequency on the rotor's ([`flying_restart_rate`]), so
-///   that they pick the turning motor up without a current surge when the voltage returns
+///   that they pick the turning motor up without a current surge when the supply returns
 ///   (automatic restart with flying start, as ships' propulsion drives are set up);
 /// * the thruster motors' starters drop out ([`starter_dropout_rate`]): the soft starter
 ///   returns to zero and, while the start command stays on, starts the motor again when the
-///   voltage returns (the pitch interlock re-engages meanwhile, docs/model.md §11);
-/// * the hotel load stays on as the constant impedance it is (it draws `G U²`);
+///   supply returns (the pitch interlock re-engages meanwhile, docs/model.md §11);
+/// * the hotel load stays on as the constant impedance it is (it draws `G U²`, at any U);
 /// * `pms.blackout` and `grid.supply_lost` are true.
 ///
-/// Above U_min every load sees the voltage as it is: the motors' torque falls as U² at a
+/// Otherwise every load sees the voltage as it is: the motors' torque falls as U² at a
 /// given slip (P25 with the converter's voltage ratio γ, the thrusters' soft starters).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Supply {
@@ -89,19 +133,35 @@ pub struct Supply {
     /// Bus frequency, per unit of rated frequency (the input; 1 if it is not a finite
     /// number, which also makes the supply lost).
     pub f_pu: f64,
-    /// The supply is lost (see above).
+    /// The supply is lost (see above): `fault.is_some()`.
     pub lost: bool,
+    /// Why it is lost.
+    pub fault: Option<Fault>,
 }
 
 /// The supply state for the held inputs: voltage `u_pu` and frequency `f_pu` (per unit).
 /// A value that is not a finite number counts as no supply (the FMU refuses such values
-/// before they get here; the model path must not produce NaN from them either).
+/// before they get here; the model path must not produce NaN from them either). Under-voltage
+/// comes first: a dead bus has no frequency.
 pub fn supply(p: &Params, u_pu: f64, f_pu: f64) -> Supply {
-    let finite = u_pu.is_finite() && f_pu.is_finite();
+    let fault = if !(u_pu.is_finite() && f_pu.is_finite()) {
+        Some(Fault::NotFinite)
+    } else if u_pu < p.u_min_pu {
+        Some(Fault::UnderVoltage)
+    } else if u_pu > U_MAX_PU {
+        Some(Fault::OverVoltage)
+    } else if f_pu < F_MIN_PU {
+        Some(Fault::UnderFrequency)
+    } else if f_pu > F_MAX_PU {
+        Some(Fault::OverFrequency)
+    } else {
+        None
+    };
     Supply {
         u_pu: if u_pu.is_finite() { u_pu } else { 0.0 },
         f_pu: if f_pu.is_finite() { f_pu } else { 1.0 },
-        lost: !finite || u_pu < p.u_min_pu,
+        lost: fault.is_some(),
+        fault,
     }
 }
 
@@ -371,6 +431,40 @@ mod tests {
         assert!((y[layout::ALPHA] - 0.5).abs() < 1e-3, "alpha {}", y[layout::ALPHA]);
         let after = plant.outputs(t, &y);
         assert!((after.prop[0].omega_pu - before.prop[0].omega_pu).abs() < 0.02);
+    }
+
+    #[test]
+    fn supply_outside_the_working_range_is_lost_and_ridden_through() {
+        // Over-voltage and a frequency outside ±20 % disconnect the drives as a loss does; the
+        // hotel impedance stays on at the voltage given (not clamped).
+        let (mut plant, y) = external_running();
+        let cases = [(1.6, 1.0, Fault::OverVoltage), (1.0, 0.75, Fault::UnderFrequency), (1.0, 0.0, Fault::UnderFrequency), (1.0, 1.25, Fault::OverFrequency), (3.0, 2.0, Fault::OverVoltage)];
+        for (u, f, fault) in cases {
+            let s = supply(&plant.params.grid, u, f);
+            assert_eq!((s.lost, s.fault, s.u_pu, s.f_pu), (true, Some(fault), u, f));
+            assert!(fault.out_of_range());
+            plant.inputs.grid_u_pu = u;
+            plant.inputs.grid_f_pu = f;
+            let o = plant.outputs(0.0, &y);
+            assert!(o.grid_supply_lost && o.blackout, "{u} {f}");
+            assert_eq!((o.prop[0].m_pu, o.prop[1].m_pu, o.thr[0].m_pu), (0.0, 0.0, 0.0));
+            assert!((o.load_p_w - 300.0e3 * u * u).abs() < 1e-6 * u * u, "{}", o.load_p_w);
+            assert_eq!((o.bus_u_pu, o.bus_f_hz), (u, 50.0 * f));
+            let mut dy = [0.0; N_STATES];
+            plant.rhs(0.0, &y, &mut dy).unwrap();
+            assert!((dy[layout::GAMMA_TH] - (-10.0)).abs() < 1e-12, "starter dropped out");
+            assert!(dy.iter().all(|d| d.is_finite()));
+        }
+        // At the edges of the range: supplied.
+        for (u, f) in [(U_MAX_PU, 1.0), (1.0, F_MIN_PU), (1.0, F_MAX_PU)] {
+            plant.inputs.grid_u_pu = u;
+            plant.inputs.grid_f_pu = f;
+            assert!(!plant.outputs(0.0, &y).grid_supply_lost, "{u} {f}");
+        }
+        // A dead bus is an under-voltage whatever its frequency; a dip is not out of range.
+        let dead = supply(&plant.params.grid, 0.0, 0.0);
+        assert_eq!(dead.fault, Some(Fault::UnderVoltage));
+        assert!(!Fault::UnderVoltage.out_of_range());
     }
 
     #[test]

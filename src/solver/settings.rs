@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use crate::numfmt::G;
+
 /// Tolerances and step-size limits. Step sizes are in the system's time unit (seconds for
 /// the FMU, whose [`System`](super::System) returns `dy/dt` per second).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,16 +105,19 @@ impl fmt::Display for SolverError {
         match self {
             SolverError::StepTooSmall { t, h } => write!(
                 f,
-                "RKM step refused at t = {t}: the error test needs step h = {h:e}, below the minimum step h_min"
+                "RKM step refused at t = {}: the error test needs step h = {}, below the minimum step h_min",
+                G(*t),
+                G(*h)
             ),
             SolverError::NonFinite { t, index } => write!(
                 f,
-                "RKM step refused at t = {t}: state component {index} is not finite (NaN or infinity), \
-                 even with the minimum step h_min"
+                "RKM step refused at t = {}: state component {index} is not finite (NaN or infinity), \
+                 even with the minimum step h_min",
+                G(*t)
             ),
-            SolverError::Model { t, message } => write!(f, "RKM stopped at t = {t}: {message}"),
+            SolverError::Model { t, message } => write!(f, "RKM stopped at t = {}: {message}", G(*t)),
             SolverError::TooManySteps { t, steps } => {
-                write!(f, "RKM stopped at t = {t}: more than {steps} steps in one integration call")
+                write!(f, "RKM stopped at t = {}: more than {steps} steps in one integration call", G(*t))
             }
         }
     }

@@ -447,22 +447,21 @@ def test_blackout_output_follows_the_supply(new_sim):
 
 
 # --------------------------------------------------------------------------------------------
-# (d) bad supply values
+# (d) supply values: grid faults are physics, only non-numbers are refused
 
 
 @pytest.mark.parametrize("name, value, message", [
     ("grid.U_pu", float("nan"), "grid.U_pu = NaN: not a finite number"),
     ("grid.U_pu", float("inf"), "grid.U_pu = inf: not a finite number"),
     ("grid.U_pu", -0.1, "grid.U_pu = -0.1: below the declared min = 0"),
-    ("grid.U_pu", 1.6, "grid.U_pu = 1.6: above the declared max = 1.5"),
     ("grid.f_pu", float("nan"), "grid.f_pu = NaN: not a finite number"),
-    ("grid.f_pu", 0.5, "grid.f_pu = 0.5: below the declared min = 0.8"),
-    ("grid.f_pu", 1.25, "grid.f_pu = 1.25: above the declared max = 1.2"),
-    ("grid.f_pu", 0.0, "grid.f_pu = 0: below the declared min = 0.8"),
+    ("grid.f_pu", float("-inf"), "grid.f_pu = -inf: not a finite number"),
+    ("grid.f_pu", -0.5, "grid.f_pu = -0.5: below the declared min = 0"),
 ])
 def test_bad_supply_value_is_refused(new_sim, name, value, message):
-    """fmi2Error, logged with the value; the held input is unchanged, the instance can be
-    brought back from an FMU state saved before, and the process lives on."""
+    """A value that is no voltage or frequency at all: fmi2Error, logged with the value; the
+    held input is unchanged, the instance can be brought back from an FMU state saved before,
+    and the process lives on."""
     log = LogRecorder()
     sim = ship(new_sim, True, callbacks=log.callbacks)
     sim.set(ALPHA[0], 0.5)
@@ -481,9 +480,10 @@ def test_bad_supply_value_is_refused(new_sim, name, value, message):
 
 
 def test_the_declared_ranges_are_in_the_model_description(variables):
+    """Only the physical bounds are declared: a magnitude and a frequency are >= 0."""
     u, f = variables["grid.U_pu"], variables["grid.f_pu"]
-    assert (float(u.min), float(u.max)) == (0.0, 1.5)
-    assert (float(f.min), float(f.max)) == (0.8, 1.2)
+    assert (float(u.min), u.max) == (0.0, None)
+    assert (float(f.min), f.max) == (0.0, None)
     assert float(variables["grid.U_min"].start) == 0.65
 
 

@@ -18,7 +18,7 @@
 //! protection, 13100 PMS, 13200 quality limits, 19000 solver; later components take their
 //! own hundreds, e.g. 11000 generator sets).
 
-use crate::model::{grid, Inputs, Outputs, Params, MAX_SETS};
+use crate::model::{Inputs, Outputs, Params, MAX_SETS};
 
 use crate::solver::{Method, Tolerances};
 

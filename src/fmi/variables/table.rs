@@ -126,8 +126,8 @@ pub const VARIABLES: &[Var] = &[
     input_real!(108, "sternThruster.pitch_set", inputs.thr_pitch_set[1]).unit("1").desc("Pitch ratio P/D set-point of the stern thruster, sign = thrust to starboard (+) or port (-)"),
     input_int!(109, "plant.n_online", inputs.n_online).min(0.0).max(MAX_SETS_F).desc("Generator sets on the bus"),
     input_bool!(110, "maneuver.start", inputs.maneuver_start).desc("Marks the start of the maneuver that the maneuver.* indicators measure"),
-    input_real!(111, "grid.U_pu", inputs.grid_u_pu).unit("1").min(0.0).max(grid::U_MAX_PU).desc("External grid: bus voltage magnitude, per unit of the plant's rated voltage genset.U_rated (used when grid.external); below grid.U_min the supply counts as lost"),
-    input_real!(112, "grid.f_pu", inputs.grid_f_pu).unit("1").min(grid::F_MIN_PU).max(grid::F_MAX_PU).desc("External grid: bus frequency, per unit of the plant's rated frequency genset.f_rated (used when grid.external)"),
+    input_real!(111, "grid.U_pu", inputs.grid_u_pu).unit("1").min(0.0).desc("External grid: bus voltage magnitude, per unit of the plant's rated voltage genset.U_rated (used when grid.external); any finite value >= 0: below grid.U_min or above 1.5 the supply counts as lost (drives blocked, thruster starters dropped out; docs/grid-coupling.md section 4)"),
+    input_real!(112, "grid.f_pu", inputs.grid_f_pu).unit("1").min(0.0).desc("External grid: bus frequency, per unit of the plant's rated frequency genset.f_rated (used when grid.external); any finite value >= 0: outside [0.8, 1.2] the supply counts as lost (docs/grid-coupling.md section 4)"),
     // ---- inputs: loads and imposed trips (150–199) ----
     input_real!(150, "plant.hotel_scale", inputs.hotel_scale).unit("1").min(0.0).max(10.0).desc("Scale of the hotel load: hotel admittance = hotel_scale * (plant.P_hotel - j plant.Q_hotel) / U_r^2 (constant impedance); a step of it is a load step"),
     input_bool!(151, "genset[1].trip_cmd", inputs.trip_cmd[0]).desc("Trip command of generator set 1: true opens its breaker (latched; trip function 10), as a fault outside the model would"),

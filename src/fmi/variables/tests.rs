@@ -107,22 +107,22 @@ fn check_refuses_non_finite_and_out_of_range() {
 }
 
 #[test]
-fn bad_supply_values_are_refused_by_the_declared_ranges() {
-    // docs/grid-coupling.md: NaN/inf, U < 0, U > 1.5, f outside [0.8, 1.2] are refused;
-    // the message names the variable and the value.
+fn only_non_finite_or_negative_supply_values_are_refused() {
+    // docs/grid-coupling.md §4: NaN/inf and negative values are refused; every other value,
+    // however far outside the plant's working range, is a supply condition for the model.
     let u = find_by_name("grid.U_pu").unwrap();
     let f = find_by_name("grid.f_pu").unwrap();
     for v in [u, f] {
         assert!(v.check(Value::Real(f64::NAN)).unwrap_err().contains("not a finite number"));
         assert!(v.check(Value::Real(f64::NEG_INFINITY)).is_err());
+        assert!(v.check(Value::Real(f64::INFINITY)).is_err());
+        for x in [0.0, 0.3, 0.75, 1.25, 1.6, 3.0, 1e6] {
+            assert_eq!(v.check(Value::Real(x)), Ok(()), "{} = {x}", v.name);
+        }
     }
     assert_eq!(u.check(Value::Real(-0.01)).unwrap_err(), "grid.U_pu = -0.01: below the declared min = 0");
-    assert_eq!(u.check(Value::Real(1.6)).unwrap_err(), "grid.U_pu = 1.6: above the declared max = 1.5");
-    assert_eq!(u.check(Value::Real(0.0)), Ok(()));
-    assert_eq!(f.check(Value::Real(0.5)).unwrap_err(), "grid.f_pu = 0.5: below the declared min = 0.8");
-    assert_eq!(f.check(Value::Real(1.25)).unwrap_err(), "grid.f_pu = 1.25: above the declared max = 1.2");
-    assert_eq!((f.check(Value::Real(0.8)), f.check(Value::Real(1.2))), (Ok(()), Ok(())));
-    assert_eq!((u.min, u.max, f.min, f.max), (Some(0.0), Some(1.5), Some(0.8), Some(1.2)));
+    assert_eq!(f.check(Value::Real(-1e-300)).unwrap_err(), "grid.f_pu = -1e-300: below the declared min = 0");
+    assert_eq!((u.min, u.max, f.min, f.max), (Some(0.0), None, Some(0.0), None));
 }
 
 #[test]
