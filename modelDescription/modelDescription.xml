@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{068056e5-310f-8eaa-b288-ee3d5b7cc094}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{f3058ce6-c1d9-855c-8ed8-f41a761c853c}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -131,6 +131,18 @@
     </ScalarVariable>
     <ScalarVariable name="genset[2].trip_cmd" valueReference="152" description="Trip command of generator set 2: true opens its breaker (latched; trip function 10), as a fault outside the model would" causality="input" variability="discrete">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="vessel.u" valueReference="170" description="External hull: the vessel&apos;s surge velocity (body x, forward), or with vessel.velocity_frame = 1 its north velocity; held over the communication step" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="kn" min="-20" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vessel.v" valueReference="171" description="External hull: the vessel&apos;s sway velocity (body y, + to starboard), or with vessel.velocity_frame = 1 its east velocity; held over the communication step" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="kn" min="-20" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vessel.r" valueReference="172" description="External hull: the vessel&apos;s yaw rate (+ turns the bow to starboard); held over the communication step" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vessel.psi" valueReference="173" description="External hull: the vessel&apos;s heading (0 = north, + clockwise, may be unwrapped): rotates vessel.u, vessel.v when vessel.velocity_frame = 1 and the forces into actuators.F_north, F_east" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" min="-6283.185307179586" max="6283.185307179586" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ship.x" valueReference="1000" description="Position of G, earth frame, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -608,6 +620,51 @@
     </ScalarVariable>
     <ScalarVariable name="maneuver.P_brake_max" valueReference="1712" description="Largest power in the propulsion converters&apos; braking resistors (both together) at an accepted integrator step since maneuver.start" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuators.X" valueReference="1800" description="Sum of the actuators&apos; forces on the hull (pods, tunnel thrusters, rudder), body x (forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuators.Y" valueReference="1801" description="Sum of the actuators&apos; forces on the hull, body y (+ to starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuators.N" valueReference="1802" description="Sum of the actuators&apos; yaw moments about G (+ turns the bow to starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuators.F_north" valueReference="1803" description="Sum of the actuators&apos; forces, earth frame, towards north (rotated by the heading: vessel.psi with hull.external, else ship.psi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuators.F_east" valueReference="1804" description="Sum of the actuators&apos; forces, earth frame, towards east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].Fx" valueReference="1810" description="Pod 1: force on the hull (thrust and strut), body x (forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].Fy" valueReference="1811" description="Pod 1: force on the hull (thrust and strut), body y (+ to starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].x_attack" valueReference="1812" description="Pod 1: point of attack of its force, body x from G (+ forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].y_attack" valueReference="1813" description="Pod 1: point of attack of its force, body y from G (+ to starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].Fx" valueReference="1820" description="Pod 2: force on the hull (thrust and strut), body x (forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].Fy" valueReference="1821" description="Pod 2: force on the hull (thrust and strut), body y (+ to starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].x_attack" valueReference="1822" description="Pod 2: point of attack of its force, body x from G (+ forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].y_attack" valueReference="1823" description="Pod 2: point of attack of its force, body y from G (+ to starboard)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.x_attack" valueReference="1830" description="Bow thruster: point of attack of bowThruster.side_force, body x from G (+ forward): yaw_moment / side_force, the suction&apos;s shift included; the tunnel&apos;s position while the side force is below 5 % of the thrust" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.x_attack" valueReference="1831" description="Stern thruster: point of attack of sternThruster.side_force, body x from G (+ forward), as bowThruster.x_attack" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="ship.L" valueReference="10000" description="Length between perpendiculars L (length base)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="65.1"/>
@@ -1227,6 +1284,12 @@
     <ScalarVariable name="hull.estimate" valueReference="15003" description="Estimate the hull coefficients not set by the user from ship.L, B, draft, displacement, v0 when the FMU is initialized (Clarke et al. 1983, Soding 1982, cross-flow drag, Yoshimura &amp; Masumoto 2012, Lee et al. 1998; docs/mmg.md section 5); the values in use are the calculated parameters effective.*. Default false: the preset&apos;s hull as is" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="hull.external" valueReference="15004" description="External hull (docs/model.md section 13b): the FMU integrates no hull; the vessel&apos;s motion comes in (vessel.u, v, r, psi, held over each communication step) and the actuators&apos; forces go out (actuators.*, propulsion[j].Fx, Fy, the thrusters&apos; side_force); the paper&apos;s hull only (hull.model = 0). Default false: the closed ship" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="vessel.velocity_frame" valueReference="15005" description="Frame of vessel.u, vessel.v: 0 = body frame (surge, sway), 1 = earth frame (north, east velocities), rotated into the body frame by vessel.psi" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="mmg.x_G" valueReference="15100" description="Longitudinal position of G from midship x_G (m, + forward)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
@@ -1515,10 +1578,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -1674,14 +1733,29 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
-      <Unknown index="466"/>
-      <Unknown index="467"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -1837,29 +1911,27 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
       <Unknown index="178"/>
-      <Unknown index="358"/>
-      <Unknown index="428"/>
-      <Unknown index="429"/>
-      <Unknown index="430"/>
-      <Unknown index="431"/>
-      <Unknown index="432"/>
-      <Unknown index="433"/>
-      <Unknown index="434"/>
-      <Unknown index="435"/>
-      <Unknown index="436"/>
-      <Unknown index="437"/>
-      <Unknown index="438"/>
-      <Unknown index="439"/>
-      <Unknown index="440"/>
-      <Unknown index="441"/>
-      <Unknown index="442"/>
-      <Unknown index="443"/>
-      <Unknown index="444"/>
-      <Unknown index="445"/>
-      <Unknown index="446"/>
-      <Unknown index="447"/>
-      <Unknown index="448"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="197"/>
+      <Unknown index="377"/>
       <Unknown index="449"/>
       <Unknown index="450"/>
       <Unknown index="451"/>
@@ -1879,6 +1951,27 @@
       <Unknown index="465"/>
       <Unknown index="466"/>
       <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -10,13 +10,11 @@
       <Variable ref="pod2_alpha" unit="1"/>
       <Variable ref="pod2_azimuth" unit="rad"/>
     </Generic>
-    <AngularMechanicalPort name="pod1_shaft">
-      <Torque name="pod1_torque">
-        <Variable ref="pod1_torque" unit="1"/>
-      </Torque>
-      <AngularVelocity name="pod1_speed">
-        <Variable ref="pod1_speed" unit="1"/>
-      </AngularVelocity>
-    </AngularMechanicalPort>
+    <!-- ElectricShip's shaft signals are an observation (a Generic group of outputs: the FMU
+         integrates its shafts), so the telegraph receives them in a Generic group of inputs -->
+    <Generic name="pod1_shaft">
+      <Variable ref="pod1_torque" unit="1"/>
+      <Variable ref="pod1_speed" unit="1"/>
+    </Generic>
   </VariableGroups>
 </OspModelDescription>

@@ -7,13 +7,23 @@
 //! `target/fmu/` with `cargo run --bin write-osp-description`; tests/python/test_osp.py
 //! validates it against the OSP-IS schema and connects it to a second FMU in libcosim.
 //!
-//! What the ports carry (the FMU integrates the shafts and the hull itself, so its ports are
-//! outputs, for an observer or a one-way consumer; the OSP-IS validator's rule that a port's
-//! two groups have opposite causalities is not met by these output-only ports):
-//! * the pods' and thrusters' shafts: `AngularMechanicalPort`, torque and speed of the motor
-//!   in per unit of its rated torque and speed (unit `1`; bases in docs/parameters.md);
-//! * the hull: `LinearMechanicalPort`, the pods' useful thrusts (N, each along its pod's
-//!   azimuth) and the hull's surge and sway velocities (m/s, body frame x, y);
+//! What the groups mean (docs/model.md §13b). One file serves both modes, so every port obeys
+//! the OSP-IS rules (a `LinearMechanicalPort` holds one `Force` and one `LinearVelocity`
+//! group of opposite causalities; each group one causality) whatever `hull.external` is:
+//! * per pod and tunnel thruster a `LinearMechanicalPort` (`pod1`, `pod2`, `bowThruster`,
+//!   `sternThruster`): its delivered force out (N, body frame: a pod's `Fx`, `Fy`, a tunnel
+//!   thruster's side force along y), the vessel's velocity in (`vessel.u`, `vessel.v`, m/s,
+//!   body frame). In the external-hull mode it is a bond with the vessel model; in the closed
+//!   ship the velocity inputs are not used and the force is what the FMU's own hull gets;
+//! * the vessel as a whole, `LinearMechanicalPort` `vessel`: the actuators' total force
+//!   `actuators.X`, `actuators.Y` out, the same velocity inputs in; a master connects the
+//!   velocity either through `vessel` or through the thrusters' ports, each input once;
+//! * observation only, `Generic` groups of outputs: the shafts (`pod1_shaft` …: motor torque
+//!   and speed in per unit of the motor's ratings — the FMU integrates its shafts in both
+//!   modes, so they are no bond), the points of attack, the yaw moment and the earth-frame
+//!   force (`actuators_moment`), and the FMU's own hull or, in the external mode, its
+//!   dead-reckoned track (`ship_motion`); `vessel_heading` holds the inputs `vessel.r`,
+//!   `vessel.psi`;
 //! * the bus: `BusFeedback` (power W, voltage pu, frequency Hz) and the external-grid group
 //!   (`grid.U_pu`, `grid.f_pu` in; `grid.P`, `grid.Q`, `grid.G`, `grid.B` out);
 //! * the set-points and commands: `Generic` groups.
@@ -45,9 +55,12 @@ const fn g(kind: &'static str, name: &'static str, vars: &'static [(&'static str
     Group { kind, name, vars, groups: &[] }
 }
 
-/// A shaft port: its `Torque` and `AngularVelocity` groups.
-const fn shaft(name: &'static str, groups: &'static [Group]) -> Group {
-    Group { kind: "AngularMechanicalPort", name, vars: &[], groups }
+/// The vessel's velocity, body frame, as every port's `LinearVelocity` group holds it.
+const VELOCITY: &[(&str, Option<&str>)] = &[("vessel.u", Some("x")), ("vessel.v", Some("y"))];
+
+/// A thruster's (or the vessel's) `LinearMechanicalPort`: its force out, the vessel's velocity in.
+const fn port(name: &'static str, groups: &'static [Group]) -> Group {
+    Group { kind: "LinearMechanicalPort", name, vars: &[], groups }
 }
 
 /// The top-level groups, in the order of the schema's `VariableGroupsType` sequence.
@@ -78,30 +91,44 @@ pub const GROUPS: &[Group] = &[
             g("Frequency", "external_grid_frequency", &[("grid.f_pu", None)]),
         ],
     },
-    Group {
-        kind: "LinearMechanicalPort",
-        name: "hull",
-        vars: &[],
-        groups: &[
-            g("Force", "hull_thrust", &[("propulsion[1].thrust", None), ("propulsion[2].thrust", None)]),
-            g("LinearVelocity", "hull_velocity", &[("ship.u", Some("x")), ("ship.v", Some("y"))]),
-        ],
-    },
-    shaft("pod1_shaft", &[
-        g("Torque", "pod1_torque", &[("propulsion[1].M_pu", None)]),
-        g("AngularVelocity", "pod1_speed", &[("propulsion[1].omega_pu", None)]),
+    g("Generic", "vessel_heading", &[("vessel.r", None), ("vessel.psi", None)]),
+    g(
+        "Generic",
+        "actuators_moment",
+        &[("actuators.N", None), ("actuators.F_north", None), ("actuators.F_east", None)],
+    ),
+    g(
+        "Generic",
+        "ship_motion",
+        &[("ship.u", None), ("ship.v", None), ("ship.r", None), ("ship.psi", None), ("ship.x", None), ("ship.y", None)],
+    ),
+    g("Generic", "pod1_attack", &[("propulsion[1].x_attack", None), ("propulsion[1].y_attack", None)]),
+    g("Generic", "pod2_attack", &[("propulsion[2].x_attack", None), ("propulsion[2].y_attack", None)]),
+    g("Generic", "bowThruster_attack", &[("bowThruster.x_attack", None)]),
+    g("Generic", "sternThruster_attack", &[("sternThruster.x_attack", None)]),
+    g("Generic", "pod1_shaft", &[("propulsion[1].M_pu", None), ("propulsion[1].omega_pu", None)]),
+    g("Generic", "pod2_shaft", &[("propulsion[2].M_pu", None), ("propulsion[2].omega_pu", None)]),
+    g("Generic", "bowThruster_shaft", &[("bowThruster.M_pu", None), ("bowThruster.omega_pu", None)]),
+    g("Generic", "sternThruster_shaft", &[("sternThruster.M_pu", None), ("sternThruster.omega_pu", None)]),
+    port("vessel", &[
+        g("Force", "vessel_force", &[("actuators.X", Some("x")), ("actuators.Y", Some("y"))]),
+        g("LinearVelocity", "vessel_velocity", VELOCITY),
     ]),
-    shaft("pod2_shaft", &[
-        g("Torque", "pod2_torque", &[("propulsion[2].M_pu", None)]),
-        g("AngularVelocity", "pod2_speed", &[("propulsion[2].omega_pu", None)]),
+    port("pod1", &[
+        g("Force", "pod1_force", &[("propulsion[1].Fx", Some("x")), ("propulsion[1].Fy", Some("y"))]),
+        g("LinearVelocity", "pod1_velocity", VELOCITY),
     ]),
-    shaft("bowThruster_shaft", &[
-        g("Torque", "bowThruster_torque", &[("bowThruster.M_pu", None)]),
-        g("AngularVelocity", "bowThruster_speed", &[("bowThruster.omega_pu", None)]),
+    port("pod2", &[
+        g("Force", "pod2_force", &[("propulsion[2].Fx", Some("x")), ("propulsion[2].Fy", Some("y"))]),
+        g("LinearVelocity", "pod2_velocity", VELOCITY),
     ]),
-    shaft("sternThruster_shaft", &[
-        g("Torque", "sternThruster_torque", &[("sternThruster.M_pu", None)]),
-        g("AngularVelocity", "sternThruster_speed", &[("sternThruster.omega_pu", None)]),
+    port("bowThruster", &[
+        g("Force", "bowThruster_force", &[("bowThruster.side_force", Some("y"))]),
+        g("LinearVelocity", "bowThruster_velocity", VELOCITY),
+    ]),
+    port("sternThruster", &[
+        g("Force", "sternThruster_force", &[("sternThruster.side_force", Some("y"))]),
+        g("LinearVelocity", "sternThruster_velocity", VELOCITY),
     ]),
     Group {
         kind: "BusFeedback",
@@ -189,7 +216,7 @@ mod tests {
         assert_eq!(all.len(), n, "duplicate group names");
         let xml = osp_model_description().expect("all names are in the table");
         assert!(xml.contains(r#"<Variable ref="propulsion[1].M_pu" unit="1"/>"#));
-        assert!(xml.contains(r#"<Variable ref="ship.u" unit="m/s" axis="x"/>"#));
+        assert!(xml.contains(r#"<Variable ref="vessel.u" unit="m/s" axis="x"/>"#));
     }
 
     #[test]
@@ -198,5 +225,41 @@ mod tests {
         let mut w = Writer::new(Vec::new());
         let e = write_group(&mut w, &bad).expect_err("unknown name");
         assert!(e.0.contains("no.such_variable"), "{e}");
+    }
+
+    /// The causality of a group's own variables: one for all of them (the OSP-IS rule that
+    /// a group has one causality throughout), `None` for a group without variables.
+    fn causality(grp: &Group) -> Option<crate::fmi::variables::Causality> {
+        let mut c = grp.vars.iter().map(|(n, _)| find_by_name(n).expect("in the table").causality);
+        let first = c.next()?;
+        assert!(c.all(|x| x == first), "group '{}' mixes causalities", grp.name);
+        Some(first)
+    }
+
+    fn walk(grp: &Group, f: &mut dyn FnMut(&Group)) {
+        f(grp);
+        grp.groups.iter().for_each(|c| walk(c, f));
+    }
+
+    #[test]
+    fn every_port_bonds_opposite_causalities_and_every_group_has_one() {
+        use crate::fmi::variables::Causality::{Input, Output};
+        let mut ports = 0;
+        for top in GROUPS {
+            walk(top, &mut |grp| {
+                let _ = causality(grp);
+                let pair = match grp.kind {
+                    "LinearMechanicalPort" => ("Force", "LinearVelocity"),
+                    "AngularMechanicalPort" => ("Torque", "AngularVelocity"),
+                    _ => return,
+                };
+                ports += 1;
+                let kinds: Vec<_> = grp.groups.iter().map(|g| g.kind).collect();
+                assert_eq!(kinds, [pair.0, pair.1], "port '{}'", grp.name);
+                let (a, b) = (causality(&grp.groups[0]), causality(&grp.groups[1]));
+                assert!(matches!((a, b), (Some(Output), Some(Input)) | (Some(Input), Some(Output))), "port '{}': {a:?} / {b:?}", grp.name);
+            });
+        }
+        assert_eq!(ports, 5, "vessel, two pods, two tunnel thrusters");
     }
 }

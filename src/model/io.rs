@@ -43,6 +43,23 @@ pub struct Inputs {
     /// Trip command per generator set (an imposed trip, e.g. a fault outside the model):
     /// while true the set's breaker is opened and latched open (protection function 10).
     pub trip_cmd: [bool; MAX_SETS],
+    /// The vessel's motion from an external vessel model (used with `hull.external`,
+    /// docs/model.md §13b).
+    pub vessel: VesselIn,
+}
+
+/// The vessel's motion as an external vessel model gives it (`hull.external`): SI, held over
+/// a communication step like every input.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct VesselIn {
+    /// Surge velocity (m/s, body x forward), or the north velocity with the NED frame.
+    pub u: f64,
+    /// Sway velocity (m/s, body y to starboard), or the east velocity with the NED frame.
+    pub v: f64,
+    /// Yaw rate (rad/s, + turns the bow to starboard).
+    pub r: f64,
+    /// Heading (rad, 0 = north, + clockwise).
+    pub psi: f64,
 }
 
 impl Default for Inputs {
@@ -60,6 +77,7 @@ impl Default for Inputs {
             grid_p_available_w: 0.0,
             hotel_scale: 1.0,
             trip_cmd: [false; MAX_SETS],
+            vessel: VesselIn::default(),
         }
     }
 }
@@ -128,6 +146,14 @@ pub struct PropulsionOut {
     /// Power dissipated in the converter's braking resistor (W; diode front end, motor
     /// generating; 0 otherwise).
     pub p_brake_w: f64,
+    /// Force of the pod on the hull along body x (N): thrust and strut together.
+    pub fx_n: f64,
+    /// Force of the pod on the hull along body y (N, + to starboard).
+    pub fy_n: f64,
+    /// Point of attack of the pod's force, body x from G (m, + forward).
+    pub x_attack_m: f64,
+    /// Point of attack of the pod's force, body y from G (m, + starboard).
+    pub y_attack_m: f64,
 }
 
 /// Per tunnel thruster.
@@ -161,6 +187,25 @@ pub struct ThrusterOut {
     pub p_loss_w: f64,
     /// A start request is held back by the power management (too little spare power).
     pub start_blocked: bool,
+    /// Point of attack of the side force, body x from G (m, + forward): yaw moment / side
+    /// force, the suction's shift included; the tunnel's position when the side force is 0.
+    pub x_attack_m: f64,
+}
+
+/// The sum of every actuator's force on the hull (pods, thrusters, rudder): what an external
+/// vessel model takes in (`hull.external`), and in the closed ship what the FMU's own hull gets.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ActuatorsOut {
+    /// Surge force, body frame (N).
+    pub x_n: f64,
+    /// Sway force, body frame (N, + to starboard).
+    pub y_n: f64,
+    /// Yaw moment about G (N·m, + bow to starboard).
+    pub n_n_m: f64,
+    /// Force towards north, earth frame (N).
+    pub f_north_n: f64,
+    /// Force towards east, earth frame (N).
+    pub f_east_n: f64,
 }
 
 /// Maneuver indicators, measured from the moment `maneuver_start` turns true (m; 0 until
@@ -246,6 +291,8 @@ pub struct Outputs {
     pub thr: [ThrusterOut; N_THR],
     /// Rudder angle (rad).
     pub rudder_angle: f64,
+    /// Every actuator's force on the hull, summed.
+    pub actuators: ActuatorsOut,
     /// Hotel (ship-wide) load active power at the bus voltage (W).
     pub hotel_p_w: f64,
     /// Active power drawn by all ship loads from the bus (W).

@@ -41,12 +41,64 @@ def test_the_osp_model_description_is_valid_against_the_osp_is_schema(fmu_path, 
 def test_the_schema_check_rejects_a_misordered_file(md_schema, tmp_path):
     """A port whose two groups are swapped is refused: the validation above does check."""
     text = OSP_MD.read_text()
-    start, end = text.index("<Torque name=\"pod1_torque\">"), text.index("</AngularVelocity>") + len("</AngularVelocity>")
-    torque_end = text.index("</Torque>", start) + len("</Torque>")
-    swapped = text[:start] + text[torque_end:end].strip() + text[start:torque_end] + text[end:]
+    start, end = text.index("<Force name=\"pod1_force\">"), text.index("</LinearVelocity>") + len("</LinearVelocity>")
+    force_end = text.index("</Force>", start) + len("</Force>")
+    swapped = text[:start] + text[force_end:end].strip() + text[start:force_end] + text[end:]
     bad = tmp_path / "bad.xml"
     bad.write_text(swapped)
     assert not md_schema.is_valid(str(bad))
+
+
+PORTS = {"LinearMechanicalPort": ("Force", "LinearVelocity"), "AngularMechanicalPort": ("Torque", "AngularVelocity")}
+
+
+def port_violations(root, variables):
+    """The OSP-IS causality rules (the XSD's documentation of LinearMechanicalPortType and
+    AngularMechanicalPortType; the osp-validator's VE_LinearMechanicalPort_1 and
+    VE_AngularMechanicalPort_1), checked on a parsed file with the causalities of the FMU's
+    modelDescription: every group's own variables have one causality; a port holds exactly
+    its effort group then its flow group, of opposite causalities. Returns the violations."""
+    bad = []
+
+    def own(group):
+        return {variables[v.get("ref")].causality for v in group.findall(NS + "Variable")}
+
+    for group in root.iter():
+        kind = group.tag.removeprefix(NS)
+        if group.get("name") is None:
+            continue
+        if len(own(group)) > 1:
+            bad.append(f"{kind} {group.get('name')}: mixed causalities {own(group)}")
+        if kind in PORTS:
+            children = [c for c in group if c.tag.startswith(NS)]
+            kinds = tuple(c.tag.removeprefix(NS) for c in children)
+            if kinds != PORTS[kind]:
+                bad.append(f"{kind} {group.get('name')}: holds {kinds}")
+                continue
+            a, b = own(children[0]), own(children[1])
+            if not ({*a, *b} == {"input", "output"} and len(a) == len(b) == 1):
+                bad.append(f"{kind} {group.get('name')}: causalities {a} / {b}, not opposite")
+    return bad
+
+
+def test_every_port_obeys_the_osp_is_causality_rules(variables):
+    """Port by port on the generated file (one file for both modes: the causalities are the
+    modelDescription's, which hull.external does not change)."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(OSP_MD).getroot()
+    assert port_violations(root, variables) == []
+    ports = [g.get("name") for g in root.find(NS + "VariableGroups") if g.tag.removeprefix(NS) in PORTS]
+    assert ports == ["vessel", "pod1", "pod2", "bowThruster", "sternThruster"]
+    # the check does catch the file as it was before issue 16: a shaft port of two outputs
+    # and a group of outputs and inputs
+    old = ET.fromstring(
+        f'<OspModelDescription xmlns="{NS[1:-1]}" version="1.0"><VariableGroups>'
+        '<Generic name="mixed"><Variable ref="ship.u"/><Variable ref="vessel.u"/></Generic>'
+        '<AngularMechanicalPort name="pod1_shaft"><Torque name="t"><Variable ref="propulsion[1].M_pu"/></Torque>'
+        '<AngularVelocity name="w"><Variable ref="propulsion[1].omega_pu"/></AngularVelocity></AngularMechanicalPort>'
+        '</VariableGroups></OspModelDescription>')
+    found = port_violations(old, variables)
+    assert len(found) == 2 and "mixed" in found[0] and "pod1_shaft" in found[1], found
 
 
 def test_groups_name_fmu_variables_with_their_units(md, variables):
@@ -61,8 +113,9 @@ def test_groups_name_fmu_variables_with_their_units(md, variables):
     groups = {}
     for child in root.find(NS + "VariableGroups"):
         groups.setdefault(child.tag.removeprefix(NS), []).append(child.get("name"))
-    assert groups["AngularMechanicalPort"] == ["pod1_shaft", "pod2_shaft", "bowThruster_shaft", "sternThruster_shaft"]
-    assert groups["LinearMechanicalPort"] == ["hull"]
+    assert "AngularMechanicalPort" not in groups  # the FMU integrates its shafts in both modes
+    assert groups["LinearMechanicalPort"] == ["vessel", "pod1", "pod2", "bowThruster", "sternThruster"]
+    assert {"pod1_shaft", "ship_motion", "actuators_moment", "vessel_heading"} <= set(groups["Generic"])
     assert groups["BusFeedback"] == ["bus"]
     assert "pod1_setpoints" in groups["Generic"] and "external_grid" in groups["Generic"]
 

@@ -110,6 +110,9 @@ macro_rules! effective_real {
 }
 
 const MAX_SETS_F: f64 = MAX_SETS as f64;
+const EXT_U_MAX: f64 = crate::model::plant::U_MAX_M_S;
+const EXT_R_MAX: f64 = crate::model::plant::R_MAX_RAD_S;
+const EXT_PSI_MAX: f64 = crate::model::plant::PSI_MAX_RAD;
 
 /// The variable table, sorted by value reference.
 #[rustfmt::skip]
@@ -132,6 +135,11 @@ pub const VARIABLES: &[Var] = &[
     input_real!(150, "plant.hotel_scale", inputs.hotel_scale).unit("1").min(0.0).max(10.0).desc("Scale of the hotel load: hotel admittance = hotel_scale * (plant.P_hotel - j plant.Q_hotel) / U_r^2 (constant impedance); a step of it is a load step"),
     input_bool!(151, "genset[1].trip_cmd", inputs.trip_cmd[0]).desc("Trip command of generator set 1: true opens its breaker (latched; trip function 10), as a fault outside the model would"),
     input_bool!(152, "genset[2].trip_cmd", inputs.trip_cmd[1]).desc("Trip command of generator set 2: true opens its breaker (latched; trip function 10), as a fault outside the model would"),
+    // ---- inputs: the vessel's motion from an external vessel model (170–179; used with hull.external) ----
+    input_real!(170, "vessel.u", inputs.vessel.u).unit("m/s").display("kn").min(-EXT_U_MAX).max(EXT_U_MAX).desc("External hull: the vessel's surge velocity (body x, forward), or with vessel.velocity_frame = 1 its north velocity; held over the communication step"),
+    input_real!(171, "vessel.v", inputs.vessel.v).unit("m/s").display("kn").min(-EXT_U_MAX).max(EXT_U_MAX).desc("External hull: the vessel's sway velocity (body y, + to starboard), or with vessel.velocity_frame = 1 its east velocity; held over the communication step"),
+    input_real!(172, "vessel.r", inputs.vessel.r).unit("rad/s").display("deg/s").min(-EXT_R_MAX).max(EXT_R_MAX).desc("External hull: the vessel's yaw rate (+ turns the bow to starboard); held over the communication step"),
+    input_real!(173, "vessel.psi", inputs.vessel.psi).unit("rad").display("deg").min(-EXT_PSI_MAX).max(EXT_PSI_MAX).desc("External hull: the vessel's heading (0 = north, + clockwise, may be unwrapped): rotates vessel.u, vessel.v when vessel.velocity_frame = 1 and the forces into actuators.F_north, F_east"),
 
     // ---- outputs: ship (1000–1099) ----
     output_real!(1000, "ship.x", outputs.x_m).unit("m").desc("Position of G, earth frame, north"),
@@ -308,6 +316,22 @@ pub const VARIABLES: &[Var] = &[
     output_real!(1710, "propulsion[1].P_brake", outputs.prop[0].p_brake_w).unit("W").display("kW").desc("Converter 1: power dissipated in its braking resistor (diode front end, motor generating)"),
     output_real!(1711, "propulsion[2].P_brake", outputs.prop[1].p_brake_w).unit("W").display("kW").desc("Converter 2: power dissipated in its braking resistor (diode front end, motor generating)"),
     output_real!(1712, "maneuver.P_brake_max", outputs.maneuver.p_brake_max_w).unit("W").display("kW").desc("Largest power in the propulsion converters' braking resistors (both together) at an accepted integrator step since maneuver.start"),
+    // ---- outputs: the actuators' forces on the hull (1800–1899; docs/model.md section 13b) ----
+    output_real!(1800, "actuators.X", outputs.actuators.x_n).unit("N").display("kN").desc("Sum of the actuators' forces on the hull (pods, tunnel thrusters, rudder), body x (forward)"),
+    output_real!(1801, "actuators.Y", outputs.actuators.y_n).unit("N").display("kN").desc("Sum of the actuators' forces on the hull, body y (+ to starboard)"),
+    output_real!(1802, "actuators.N", outputs.actuators.n_n_m).unit("N.m").display("kN.m").desc("Sum of the actuators' yaw moments about G (+ turns the bow to starboard)"),
+    output_real!(1803, "actuators.F_north", outputs.actuators.f_north_n).unit("N").display("kN").desc("Sum of the actuators' forces, earth frame, towards north (rotated by the heading: vessel.psi with hull.external, else ship.psi)"),
+    output_real!(1804, "actuators.F_east", outputs.actuators.f_east_n).unit("N").display("kN").desc("Sum of the actuators' forces, earth frame, towards east"),
+    output_real!(1810, "propulsion[1].Fx", outputs.prop[0].fx_n).unit("N").display("kN").desc("Pod 1: force on the hull (thrust and strut), body x (forward)"),
+    output_real!(1811, "propulsion[1].Fy", outputs.prop[0].fy_n).unit("N").display("kN").desc("Pod 1: force on the hull (thrust and strut), body y (+ to starboard)"),
+    output_real!(1812, "propulsion[1].x_attack", outputs.prop[0].x_attack_m).unit("m").desc("Pod 1: point of attack of its force, body x from G (+ forward)"),
+    output_real!(1813, "propulsion[1].y_attack", outputs.prop[0].y_attack_m).unit("m").desc("Pod 1: point of attack of its force, body y from G (+ to starboard)"),
+    output_real!(1820, "propulsion[2].Fx", outputs.prop[1].fx_n).unit("N").display("kN").desc("Pod 2: force on the hull (thrust and strut), body x (forward)"),
+    output_real!(1821, "propulsion[2].Fy", outputs.prop[1].fy_n).unit("N").display("kN").desc("Pod 2: force on the hull (thrust and strut), body y (+ to starboard)"),
+    output_real!(1822, "propulsion[2].x_attack", outputs.prop[1].x_attack_m).unit("m").desc("Pod 2: point of attack of its force, body x from G (+ forward)"),
+    output_real!(1823, "propulsion[2].y_attack", outputs.prop[1].y_attack_m).unit("m").desc("Pod 2: point of attack of its force, body y from G (+ to starboard)"),
+    output_real!(1830, "bowThruster.x_attack", outputs.thr[0].x_attack_m).unit("m").desc("Bow thruster: point of attack of bowThruster.side_force, body x from G (+ forward): yaw_moment / side_force, the suction's shift included; the tunnel's position while the side force is below 5 % of the thrust"),
+    output_real!(1831, "sternThruster.x_attack", outputs.thr[1].x_attack_m).unit("m").desc("Stern thruster: point of attack of sternThruster.side_force, body x from G (+ forward), as bowThruster.x_attack"),
 
     // ---- parameters: ship (10000–10099) ----
     param_real!(10000, "ship.L", params.ship.length).unit("m").min(0.0).desc("Length between perpendiculars L (length base)"),
@@ -542,6 +566,8 @@ pub const VARIABLES: &[Var] = &[
     param_int!(15001, "hull.model", params.hull_model).min(0.0).max(1.0).desc("Hull model: 0 = the paper (P29)-(P34) with pods and rudder (P35); 1 = MMG standard method (Yasukawa & Yoshimura 2015) with its own propeller and rudder"),
     param_real!(15002, "vessel.u_start", params.u_start).unit("m/s").display("kn").min(0.0).desc("Surge speed at the start (m/s); > 0 starts straight ahead with the propulsion drives at their alpha_set (approach run). 0 = at rest"),
     param_bool!(15003, "hull.estimate", params.hull_estimate).desc("Estimate the hull coefficients not set by the user from ship.L, B, draft, displacement, v0 when the FMU is initialized (Clarke et al. 1983, Soding 1982, cross-flow drag, Yoshimura & Masumoto 2012, Lee et al. 1998; docs/mmg.md section 5); the values in use are the calculated parameters effective.*. Default false: the preset's hull as is"),
+    param_bool!(15004, "hull.external", params.hull_external).desc("External hull (docs/model.md section 13b): the FMU integrates no hull; the vessel's motion comes in (vessel.u, v, r, psi, held over each communication step) and the actuators' forces go out (actuators.*, propulsion[j].Fx, Fy, the thrusters' side_force); the paper's hull only (hull.model = 0). Default false: the closed ship"),
+    param_int!(15005, "vessel.velocity_frame", params.velocity_frame).min(0.0).max(1.0).desc("Frame of vessel.u, vessel.v: 0 = body frame (surge, sway), 1 = earth frame (north, east velocities), rotated into the body frame by vessel.psi"),
     param_real!(15100, "mmg.x_G", params.mmg.x_g).unit("m").desc("Longitudinal position of G from midship x_G (m, + forward)"),
     param_real!(15101, "mmg.k_zz", params.mmg.k_zz).unit("1").desc("Yaw radius of gyration k_zz / L (1): I_zG = m (k_zz L)^2"),
     param_real!(15102, "mmg.m_x", params.mmg.m_x).unit("1").desc("Surge added mass m'_x on 1/2 rho L^2 d (1)"),

@@ -55,9 +55,14 @@ impl Plant {
             let az = y[AZIMUTH + j];
             ev.dy[AZIMUTH + j] = rudder::azimuth_rate(&p.pod[j], b, az, self.azimuth_set(j));
             let thrust_pu = p.propeller.k_p * p_e;
-            if hy.own_screw.is_none() {
-                hy.f_ext += rudder::pod_forces_at(&p.pod[j], az, thrust_pu, &hy.inflow);
-            }
+            // the pod's force on the hull (thrust and strut), none when the hull model's own
+            // screw propels it (tandem.rs)
+            let f_pod = if hy.own_screw.is_none() {
+                rudder::pod_forces_at(&p.pod[j], az, thrust_pu, &hy.inflow)
+            } else {
+                hull::Forces::default()
+            };
+            hy.f_ext += f_pod;
             if !full {
                 continue;
             }
@@ -85,6 +90,10 @@ impl Plant {
                 azimuth: az,
                 tripped: false,
                 p_brake_w: motor::brake_power_pu(&p.conv, n.prop_y[j], gamma) * d.prop_rated.s_base_va * n.u2,
+                fx_n: f_pod.x * b.force,
+                fy_n: f_pod.y * b.force,
+                x_attack_m: p.pod[j].x_pod * b.length,
+                y_attack_m: p.pod[j].y_pod * b.length,
             };
         }
     }
@@ -138,7 +147,32 @@ impl Plant {
                 p_shaft_w: mp.p_shaft_w,
                 p_loss_w: mp.losses_w,
                 start_blocked: false,
+                x_attack_m: attack_point(fr.side_force_n, fr.yaw_moment_nm, fr.t_th_n, tp.x_h * b.length),
             };
         }
+    }
+}
+
+/// Point of attack (m from G along x) of a thruster's side force `side_n` with yaw moment
+/// `moment_nm` (the suction's shift included): their ratio, or the tunnel's position
+/// `x_tunnel_m` where the side force is below 5 % of the thrust `thrust_n` (none: a pure couple
+/// has no point, and the ratio grows without bound as the suction cancels the thrust).
+fn attack_point(side_n: f64, moment_nm: f64, thrust_n: f64, x_tunnel_m: f64) -> f64 {
+    let x = moment_nm / side_n;
+    if side_n.abs() >= 0.05 * thrust_n.abs() && side_n != 0.0 && x.is_finite() {
+        x
+    } else {
+        x_tunnel_m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_attack_point_is_the_moment_over_the_force_or_the_tunnel_for_a_couple() {
+        assert_eq!(super::attack_point(1000.0, 25_000.0, 2000.0, 29.0), 25.0);
+        assert_eq!(super::attack_point(-1000.0, -25_000.0, -2000.0, 29.0), 25.0);
+        assert_eq!(super::attack_point(10.0, 25_000.0, 2000.0, 29.0), 29.0);
+        assert_eq!(super::attack_point(0.0, 0.0, 0.0, 29.0), 29.0);
     }
 }

@@ -3,7 +3,7 @@
 //! derivatives and the trajectory from the forces of the pods, thrusters and rudder.
 
 use super::electrical::Network;
-use super::{layout, Eval, Plant, StateVec};
+use super::{external, layout, Eval, Plant, StateVec};
 use crate::model::hull_model::{self, HullModel, Screw};
 use crate::model::inflow::Inflow;
 use crate::model::{hull, rudder};
@@ -46,12 +46,18 @@ impl Plant {
         if !hy.model.own_rudder() {
             hy.f_ext += rudder::rudder_forces_at(&self.params.rudder, ra, &hy.inflow);
         }
-        let dh = hy.model.derivatives(hs, &hy.f_ext, &hull_model::Actuators { n_rps: hy.n_shaft, delta: ra }, &hy.inflow);
+        let dh = if self.external_hull() {
+            // the vessel model integrates the hull (external.rs)
+            external::derivatives(hs)
+        } else {
+            hy.model.derivatives(hs, &hy.f_ext, &hull_model::Actuators { n_rps: hy.n_shaft, delta: ra }, &hy.inflow)
+        };
         ev.dy[HULL..HULL + hull::N].copy_from_slice(&dh.to_array());
         if !full {
             return;
         }
         let out = &mut ev.out;
+        out.actuators = external::totals(&hy.f_ext, hs.psi, b);
         out.rudder_angle = ra;
         out.x_m = hs.x1 * b.length;
         out.y_m = hs.y1 * b.length;

@@ -46,12 +46,14 @@ use super::grid;
 mod derived;
 mod drives;
 mod electrical;
+mod external;
 mod handoff;
 pub mod events;
 mod hydro;
 mod params;
 mod switchgear;
 pub use params::{GridParams, Params, PlantParams, ShipParams};
+pub use external::{FRAME_BODY, FRAME_NED, PSI_MAX_RAD, R_MAX_RAD_S, U_MAX_M_S};
 use derived::Derived;
 use switchgear::Switchgear;
 
@@ -153,6 +155,7 @@ impl Plant {
     pub fn new(params: Params) -> Result<Plant, ModelError> {
         let (params, warnings) = super::hull_estimate::apply(&params)?;
         derived::validate(&params)?;
+        external::validate(&params)?;
         let d = derived::derive(&params)?;
         Ok(Plant {
             params,
@@ -231,6 +234,7 @@ impl Plant {
         let g = genset::steady_state(&self.params.genset, &self.d.bases, y_h, pl.omega_set, pl.u_set)?;
         y[layout::GEN..layout::GEN + genset::N].copy_from_slice(&g.to_array());
         hull_model::approach_state(&self.params, &self.inputs, &mut y);
+        self.impose_vessel(&mut y);
         Ok(y)
     }
 
@@ -289,6 +293,8 @@ impl Plant {
             self.cut_extremes();
         }
         self.inputs = inputs;
+        // external hull: the vessel's motion of the new inputs, held over the step
+        self.impose_vessel(y);
         self.discrete_update_from(t, y, true, true);
     }
 

@@ -136,6 +136,11 @@ pub struct Params {
     /// 0 = Yoshimura & Masumoto (2012), 1 = Lee et al. (1998), 2 = Lee et al. with Yoshimura &
     /// Masumoto's N′_vvr, N′_rrr. Default 2 (decided on the S-175, docs/mmg.md §5a).
     pub hull_estimate_nonlinear: i32,
+    /// External hull (docs/model.md §13b): the FMU integrates no hull; the vessel's motion
+    /// comes in (`Inputs::vessel`) and the actuators' forces go out. Default false.
+    pub hull_external: bool,
+    /// Frame of `Inputs::vessel` u, v: 0 = body (surge, sway), 1 = earth (north, east).
+    pub velocity_frame: i32,
 }
 
 impl Default for Params {
@@ -170,6 +175,8 @@ impl Default for Params {
             u_start: 0.0,
             hull_estimate: false,
             hull_estimate_nonlinear: 2,
+            hull_external: false,
+            velocity_frame: 0,
         }
     }
 }
