@@ -305,7 +305,13 @@ impl Plant {
     }
 
     /// Mode indicators at time `t` (s) and state `y`.
+    /// With `hull.external` the vessel's motion is that of the inputs held now, also before
+    /// the step that writes it into the state (a master reads the forces for the velocities
+    /// it has just set: direct feedthrough).
     pub fn outputs(&self, t: f64, y: &StateVec) -> Outputs {
+        let mut held = *y;
+        self.impose_vessel(&mut held);
+        let y = &held;
         let e = self.evaluate(y);
         let mut out = e.out;
         out.t_rel = self.d.bases.to_relative_time(t);
