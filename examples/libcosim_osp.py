@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """ElectricShip in OSP libcosim (libcosimpy) through an OSP system structure: a bridge
 telegraph FMU (examples/osp/Telegraph.py, built here with pythonfmu) commands the pods through
-OSP-IS variable-group connections, and reads pod 1's shaft port back
+OSP-IS variable-group connections, and reads pod 1's shaft signals (a Generic group) back
 (examples/osp/OspSystemStructure.xml; ElectricShip's groups are in
 target/fmu/ElectricShip_OspModelDescription.xml, which libcosim reads beside the FMU).
 

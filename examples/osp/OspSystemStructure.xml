@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- ElectricShip driven by a bridge telegraph (Telegraph.py, a pythonfmu FMU), connected by
      OSP-IS variable groups: the telegraph's commands to the pods' set-point groups, pod 1's
-     shaft port (torque, speed) to the telegraph. Paths are relative to this file: build the
+     shaft signals (torque, speed: a Generic group) to the telegraph. Paths are relative to this file: build the
      FMUs first (scripts/build-fmu; python -m pythonfmu build -f examples/osp/Telegraph.py
      -d target/examples). Run: python examples/libcosim_osp.py -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">

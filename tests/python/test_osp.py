@@ -4,6 +4,8 @@
   is valid against the OSP-IS schema, version 1.0.1 (tests/data/osp/, from the Open
   Simulation Platform's osp-validator; MPL-2.0, see tests/data/osp/README.md), names only
   variables of the FMU with their units, and has the port kinds the issue asks for;
+* every port of it obeys the OSP-IS causality rules (checked port by port against the FMU's
+  causalities; issue 16: one file for the closed ship and the external hull);
 * examples/osp/OspSystemStructure.xml (valid against OspSystemStructure.xsd) connects the FMU
   to a second FMU, a pythonfmu bridge telegraph, by variable groups; libcosim runs it
   (examples/libcosim_osp.py), and the ship ends exactly where fmpy's FMU2Slave ends with the
