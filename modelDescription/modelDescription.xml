@@ -621,13 +621,13 @@
     <ScalarVariable name="maneuver.P_brake_max" valueReference="1712" description="Largest power in the propulsion converters&apos; braking resistors (both together) at an accepted integrator step since maneuver.start" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <ScalarVariable name="actuators.X" valueReference="1800" description="Sum of the actuators&apos; forces on the hull (pods, tunnel thrusters, rudder), body x (forward)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="actuators.X" valueReference="1800" description="Sum of the actuators&apos; forces on the hull (pods, tunnel thrusters, rudder; with hull.model = 1 the MMG screw and rudder), body x (forward)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <ScalarVariable name="actuators.Y" valueReference="1801" description="Sum of the actuators&apos; forces on the hull, body y (+ to starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="actuators.N" valueReference="1802" description="Sum of the actuators&apos; yaw moments about G (+ turns the bow to starboard)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="actuators.N" valueReference="1802" description="Sum of the actuators&apos; yaw moments about the hull&apos;s reference point, G (hull.model = 1: midship) (+ turns the bow to starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <ScalarVariable name="actuators.F_north" valueReference="1803" description="Sum of the actuators&apos; forces, earth frame, towards north (rotated by the heading: vessel.psi with hull.external, else ship.psi)" causality="output" variability="continuous" initial="calculated">
@@ -1284,7 +1284,7 @@
     <ScalarVariable name="hull.estimate" valueReference="15003" description="Estimate the hull coefficients not set by the user from ship.L, B, draft, displacement, v0 when the FMU is initialized (Clarke et al. 1983, Soding 1982, cross-flow drag, Yoshimura &amp; Masumoto 2012, Lee et al. 1998; docs/mmg.md section 5); the values in use are the calculated parameters effective.*. Default false: the preset&apos;s hull as is" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="hull.external" valueReference="15004" description="External hull (docs/model.md section 13b): the FMU integrates no hull; the vessel&apos;s motion comes in (vessel.u, v, r, psi, held over each communication step) and the actuators&apos; forces go out (actuators.*, propulsion[j].Fx, Fy, the thrusters&apos; side_force); the paper&apos;s hull only (hull.model = 0). Default false: the closed ship" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hull.external" valueReference="15004" description="External hull (docs/model.md section 13b): the FMU integrates no hull; the vessel&apos;s motion comes in (vessel.u, v, r, psi, held over each communication step) and the actuators&apos; forces go out (actuators.*, propulsion[j].Fx, Fy, the thrusters&apos; side_force; with hull.model = 1 the MMG screw&apos;s and rudder&apos;s loads in actuators.*). Default false: the closed ship" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="vessel.velocity_frame" valueReference="15005" description="Frame of vessel.u, vessel.v: 0 = body frame (surge, sway), 1 = earth frame (north, east velocities), rotated into the body frame by vessel.psi" causality="parameter" variability="fixed" initial="exact">

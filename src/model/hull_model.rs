@@ -97,6 +97,11 @@ pub trait HullModel {
     fn own_propeller(&self, s: &State, n_rps: f64) -> Option<Screw>;
     /// Does the model carry the rudder itself (so the paper's (P35) is not added)?
     fn own_rudder(&self) -> bool;
+    /// The loads of the actuators the model carries itself (its screw and rudder) at state
+    /// `s`, per unit as the external forces; zero when it carries none (the paper's hull).
+    fn own_actuator_loads(&self, _s: &State, _act: &Actuators) -> Forces {
+        Forces::default()
+    }
 }
 
 impl HullModel for hull::Params {
@@ -161,6 +166,16 @@ impl HullModel for MmgHull {
     }
     fn own_rudder(&self) -> bool {
         self.ship.c.a_r > 0.0
+    }
+    /// The MMG loads less the bare hull's: the screw's useful thrust (1 − t_P) T and the
+    /// rudder's X_R, Y_R, N_R (about midship, with the hull's share a_H of the rudder force).
+    fn own_actuator_loads(&self, s: &State, act: &Actuators) -> Forces {
+        let b = &self.bases;
+        let m = self.motion(s);
+        let l = self.ship.loads(&m, act.n_rps, act.delta);
+        let (xh, yh, nh) = self.ship.hull(&m);
+        let f = |x: f64| if x.is_finite() { x } else { 0.0 };
+        Forces { x: f((l.x - xh) / b.force), y: f((l.y - yh) / b.force), n: f((l.n - nh) / b.moment()) }
     }
 }
 

@@ -261,15 +261,28 @@ def test_a_bad_velocity_input_is_refused(new_sim, variables, name, value, messag
     assert sim.get("propulsion[1].thrust") > 0.0
 
 
-def test_the_external_hull_with_the_mmg_hull_is_refused_at_initialization(new_sim):
-    log = LogRecorder()
-    sim = new_sim("mmg", callbacks=log.callbacks)
-    sim.slave.setupExperiment(startTime=0.0)
-    sim.slave.enterInitializationMode()
-    sim.set("hull.external", True)
-    sim.set("hull.model", 1)
-    assert status_of(sim.slave.exitInitializationMode) == ERROR
-    assert any("hull.external" in r[3] and "hull.model = 0" in r[3] for r in log.with_status(ERROR)), log.records
+def test_with_the_mmg_hull_the_screw_loads_are_the_actuator_forces(new_sim):
+    """KVLCC2 (vessel.preset = 1, MMG hull, its screw driven in tandem by both motors) at its
+    approach state: the external plant given the closed ship's motion delivers the closed ship's
+    forces, the screw's useful thrust in actuators.X (the pods push nothing). (The rudder's share
+    at a turning, drifting state: the Rust test of plant/external.rs.)"""
+    out = {}
+    for external in (False, True):
+        sim = new_sim(f"kvlcc2{external}")
+        sim.slave.setupExperiment(startTime=0.0)
+        sim.slave.enterInitializationMode()
+        sim.set("vessel.preset", 1)
+        u0 = 7.97
+        for name, value in {"hull.external": external, "vessel.u_start": u0, "propulsion[1].alpha_set": 0.8,
+                            "propulsion[2].alpha_set": 0.8, **({"vessel.u": u0} if external else {})}.items():
+            sim.set(name, value)
+        sim.slave.exitInitializationMode()
+        out[external] = {q: sim.get(q) for q in ("actuators.X", "actuators.Y", "actuators.N", "propulsion[1].Fx",
+                                                 "ship.u", "propulsion[1].M_prop_pu")}
+    for q, x in out[False].items():
+        assert out[True][q] == pytest.approx(x, rel=1e-12, abs=1e-9), q
+    o = out[True]
+    assert o["propulsion[1].Fx"] == 0.0 and o["actuators.X"] > 1e5, o
 
 
 def test_the_declared_ranges_are_in_the_model_description(variables):

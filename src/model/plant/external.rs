@@ -15,16 +15,15 @@
 //!   `PropulsionOut`, `ThrusterOut`); the same sums are given in the closed-ship mode, where
 //!   they are what the FMU's own hull gets.
 //!
-//! External mode is for the paper's hull configuration (`hull.model` = 0: pods, tunnel
-//! thrusters, the paper's rudder (P35)). With the MMG hull (`hull.model` = 1) the screw and
-//! the rudder are part of the hull model's own loads, computed from the hull's
-//! hull–propeller–rudder interaction coefficients about midship; the combination is refused
-//! at initialization ([`validate`]).
+//! With the MMG hull (`hull.model` = 1) the screw and the rudder are part of the hull model's
+//! own loads; in external mode (and in the totals of the closed ship) they count as actuator
+//! loads: the MMG loads less the bare hull's ([`hull_model::HullModel::own_actuator_loads`]),
+//! about the MMG origin, midship, which is then the reference point of the hull's state and of
+//! every moment.
 
 use super::{layout, Params, Plant, StateVec};
 use crate::model::error::ModelError;
 use crate::model::hull::{self, Forces};
-use crate::model::hull_model;
 use crate::model::io::{ActuatorsOut, VesselIn};
 use crate::model::math::finite_or_zero;
 use crate::units::Bases;
@@ -51,13 +50,6 @@ pub(super) fn validate(p: &Params) -> Result<(), ModelError> {
             name: "vessel.velocity_frame",
             value: f64::from(p.velocity_frame),
             reason: "must be 0 (body frame: surge, sway) or 1 (earth frame: north, east)",
-        });
-    }
-    if p.hull_external && p.hull_model == hull_model::MMG {
-        return Err(ModelError::BadParameter {
-            name: "hull.external",
-            value: 1.0,
-            reason: "is for the paper's hull (hull.model = 0): the MMG hull's screw and rudder are part of its own loads",
         });
     }
     Ok(())
@@ -153,13 +145,11 @@ mod tests {
     }
 
     #[test]
-    fn a_bad_frame_and_the_mmg_hull_are_refused() {
+    fn a_bad_frame_is_refused() {
         let p = Params { velocity_frame: 2, ..Params::default() };
-        assert!(validate(&p).is_err());
-        let p = Params { hull_external: true, hull_model: hull_model::MMG, ..Params::default() };
-        let e = validate(&p).expect_err("MMG");
-        assert!(e.to_string().contains("hull.external"), "{e}");
-        assert!(validate(&Params { hull_external: true, ..Params::default() }).is_ok());
+        let e = validate(&p).expect_err("frame 2");
+        assert!(e.to_string().contains("vessel.velocity_frame"), "{e}");
+        assert!(validate(&Params { hull_external: true, velocity_frame: FRAME_NED, ..Params::default() }).is_ok());
     }
 
     /// The closed ship's state with the drives running, turning and drifting, and the bow
@@ -167,10 +157,33 @@ mod tests {
     /// forces (advance speed, inflow, suction from the inputs) and its hull holds them.
     #[test]
     fn the_external_plant_given_the_closed_ships_motion_delivers_the_same_forces() {
+        let p = Params { plant: crate::model::plant::PlantParams { k_tr: 0.15, ..Default::default() }, ..Params::default() };
+        same_forces(p, true);
+    }
+
+    /// The same with the MMG hull (KVLCC2: its screw driven in tandem, its rudder at 10°): its
+    /// own screw's and rudder's loads are in the totals.
+    #[test]
+    fn with_the_mmg_hull_its_own_screw_and_rudder_count_as_actuators() {
+        let mut p = crate::model::vessel::kvlcc2();
+        p.plant.k_tr = 0.05;
+        let (_, oc) = same_forces(p, false);
+        // the pods carry no force (the tandem screw propels), the thruster is off: X is the
+        // screw's, Y the rudder's
+        assert!(oc.prop.iter().all(|o| o.fx_n == 0.0 && o.fy_n == 0.0) && oc.thr[0].side_force_n == 0.0);
+        assert!(oc.actuators.x_n > 1e5, "the screw's useful thrust: {:?}", oc.actuators);
+        assert!(oc.actuators.y_n.abs() > 1e4, "the rudder's force: {:?}", oc.actuators);
+    }
+
+    /// Builds the closed and the external plant of `p`, puts the closed one in a turning,
+    /// drifting state with the drives (and, with `thruster`, the bow thruster) running, gives
+    /// the external one the same motion in the earth frame, and checks that both deliver the
+    /// same forces and that the external hull holds its motion. Returns the closed plant and its
+    /// outputs.
+    fn same_forces(p: Params, thruster: bool) -> (Plant, crate::model::io::Outputs) {
         use crate::model::io::N_PROP;
         use crate::model::plant::N_STATES;
         use crate::solver::System;
-        let p = Params { plant: crate::model::plant::PlantParams { k_tr: 0.15, ..Default::default() }, ..Params::default() };
         let closed = Plant::new(p).expect("closed");
         let mut ext = Plant::new(Params { hull_external: true, velocity_frame: FRAME_NED, ..p }).expect("external");
         let mut y = closed.initial_state().expect("y0");
@@ -179,9 +192,12 @@ mod tests {
             y[layout::OMEGA_M + j] = 0.8;
             y[layout::AZIMUTH + j] = 0.3;
         }
-        y[layout::GAMMA_TH] = 1.0;
-        y[layout::OMEGA_TH] = 0.98;
-        y[layout::PITCH] = 1.0;
+        y[layout::RUDDER] = 0.17;
+        if thruster {
+            y[layout::GAMMA_TH] = 1.0;
+            y[layout::OMEGA_TH] = 0.98;
+            y[layout::PITCH] = 1.0;
+        }
         let h = layout::HULL;
         y[h..h + 6].copy_from_slice(&[0.45, 0.06, 0.2, 3.0, 1.0, 0.7]);
         let oc = closed.outputs(0.0, &y);
@@ -199,11 +215,15 @@ mod tests {
         close(oe.actuators.n_n_m, oc.actuators.n_n_m, "N");
         close(oe.thr[0].side_force_n, oc.thr[0].side_force_n, "side force");
         close(oe.prop[0].v_a, oc.prop[0].v_a, "advance speed");
-        assert!(oc.thr[0].side_force_n.abs() > 1e3 && oc.actuators.n_n_m.abs() > 1e4, "{:?}", oc.actuators);
+        close(oe.prop[0].thrust_n, oc.prop[0].thrust_n, "thrust");
+        assert!(!thruster || oc.thr[0].side_force_n.abs() > 1e3, "{:?}", oc.thr[0]);
+        assert!(oc.actuators.n_n_m.abs() > 1e4, "{:?}", oc.actuators);
         // the pods' and thrusters' forces and points of attack add up to the totals
         let n_sum: f64 = (0..N_PROP).map(|j| oe.prop[j].x_attack_m * oe.prop[j].fy_n - oe.prop[j].y_attack_m * oe.prop[j].fx_n).sum::<f64>()
             + oe.thr[0].x_attack_m * oe.thr[0].side_force_n;
-        close(n_sum, oe.actuators.n_n_m, "moment of the point forces");
+        if thruster {
+            close(n_sum, oe.actuators.n_n_m, "moment of the point forces");
+        }
         close(oe.actuators.f_north_n, oe.actuators.x_n * c - oe.actuators.y_n * s, "north");
         // the closed hull accelerates under these forces; the external one holds its motion
         let (mut dc, mut de) = ([0.0; N_STATES], [0.0; N_STATES]);
@@ -213,5 +233,6 @@ mod tests {
         assert_eq!((de[h], de[h + 1], de[h + 2], de[h + 5]), (0.0, 0.0, 0.0, 0.0));
         close(de[h + 3], dc[h + 3], "dead reckoning north");
         close(de[h + 4], dc[h + 4], "dead reckoning east");
+        (closed, oc)
     }
 }

@@ -46,18 +46,20 @@ impl Plant {
         if !hy.model.own_rudder() {
             hy.f_ext += rudder::rudder_forces_at(&self.params.rudder, ra, &hy.inflow);
         }
+        let act = hull_model::Actuators { n_rps: hy.n_shaft, delta: ra };
         let dh = if self.external_hull() {
             // the vessel model integrates the hull (external.rs)
             external::derivatives(hs)
         } else {
-            hy.model.derivatives(hs, &hy.f_ext, &hull_model::Actuators { n_rps: hy.n_shaft, delta: ra }, &hy.inflow)
+            hy.model.derivatives(hs, &hy.f_ext, &act, &hy.inflow)
         };
         ev.dy[HULL..HULL + hull::N].copy_from_slice(&dh.to_array());
         if !full {
             return;
         }
         let out = &mut ev.out;
-        out.actuators = external::totals(&hy.f_ext, hs.psi, b);
+        // every actuator: the units outside the hull model and its own screw and rudder (MMG)
+        out.actuators = external::totals(&(hy.f_ext + hy.model.own_actuator_loads(hs, &act)), hs.psi, b);
         out.rudder_angle = ra;
         out.x_m = hs.x1 * b.length;
         out.y_m = hs.y1 * b.length;
