@@ -53,12 +53,12 @@ def hull_model(tmp_path_factory):
     path = dest / "PaperHull.fmu"
     md = read_model_description(str(path))
     unzip = extract(str(path), str(tmp_path_factory.mktemp("PaperHull")))
-    return md, unzip, {v.name: v for v in md.modelVariables}
+    return md, unzip, {v.name: v for v in md.modelVariables}, path
 
 
 @pytest.fixture
 def new_hull(hull_model):
-    md, unzip, variables = hull_model
+    md, unzip, variables, _ = hull_model
     made = []
 
     def make(name="hull"):
@@ -158,10 +158,11 @@ def closed_reference(md, unzip_dir, variables):
     return rows
 
 
-def errors(coupled, closed, h, h_ref=0.05):
-    """Largest differences over the run, the closed run sampled at the coupled run's points."""
+def errors(coupled, closed, h, h_ref=0.05, first=0):
+    """Largest differences over the run, the closed run sampled at the coupled run's points
+    (those from the `first` on)."""
     step = round(h / h_ref)
-    ref = closed[::step]
+    ref = closed[::step][first:]
     pos = np.hypot(coupled[:, 0] - ref[:, 0], coupled[:, 1] - ref[:, 1])
     return {"pos_m": float(pos.max()), "psi_deg": float(np.degrees(np.abs(coupled[:, 2] - ref[:, 2]).max())),
             "u": float(np.abs(coupled[:, 3] - ref[:, 3]).max()), "r": float(np.abs(coupled[:, 5] - ref[:, 5]).max()),
@@ -289,3 +290,103 @@ def test_the_declared_ranges_are_in_the_model_description(variables):
     assert [(float(variables[f"vessel.{q}"].min), float(variables[f"vessel.{q}"].max)) for q in ("u", "v", "r")] == \
         [(-20.0, 20.0), (-20.0, 20.0), (-0.5, 0.5)]
     assert variables["hull.external"].start == "false" and variables["vessel.velocity_frame"].start == "0"
+
+
+# --------------------------------------------------------------------------------------------
+# The same coupling in libcosim, through the OSP-IS ports of ElectricShip_OspModelDescription.xml
+
+HULL_OSP = """<?xml version="1.0" encoding="UTF-8"?>
+<OspModelDescription xmlns="https://open-simulation-platform.com/OspModelDescription/1.0.1" version="1.0">
+  <VariableGroups>
+    <Generic name="heading"><Variable ref="r" unit="rad/s"/><Variable ref="psi" unit="rad"/></Generic>
+    <LinearMechanicalPort name="vessel">
+      <Force name="force"><Variable ref="X" unit="N" axis="x"/><Variable ref="Y" unit="N" axis="y"/></Force>
+      <LinearVelocity name="velocity"><Variable ref="u" unit="m/s" axis="x"/><Variable ref="v" unit="m/s" axis="y"/></LinearVelocity>
+    </LinearMechanicalPort>
+  </VariableGroups>
+</OspModelDescription>
+"""
+
+
+def initial_values(values):
+    def one(name, value):
+        kind = "Boolean" if isinstance(value, bool) else "Real"
+        text = str(value).lower() if isinstance(value, bool) else repr(float(value))
+        return f'<InitialValue variable="{name}"><{kind} value="{text}"/></InitialValue>'
+    return "".join(one(k, v) for k, v in values.items())
+
+
+def test_libcosim_couples_the_vessel_port_to_a_vessel_model(fmu_path, hull_model, new_sim, variables,
+                                                           closed_reference, md_schema_osp, tmp_path):
+    """An OSP system structure joins ElectricShip's `vessel` LinearMechanicalPort (force out,
+    velocity in) to the hull FMU's port of opposite causalities, its `vessel_heading` group to the
+    hull's heading and actuators.N to the hull's N; libcosim (fixed step 0.1 s) runs the maneuver
+    of the fmpy test. libcosim transfers every output before each step (the forces read at t_k
+    were computed with the velocities held over the previous step): still a first-order coupling,
+    within the same bounds of the closed ship."""
+    import shutil
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+
+    osp_md = fmu_path.parent / "ElectricShip_OspModelDescription.xml"
+    assert osp_md.is_file(), "scripts/build-fmu writes it beside the FMU"
+    shutil.copy(fmu_path, tmp_path / "ElectricShip.fmu")
+    shutil.copy(osp_md, tmp_path / "ElectricShip_OspModelDescription.xml")
+    shutil.copy(hull_model[3], tmp_path / "PaperHull.fmu")
+    (tmp_path / "PaperHull_OspModelDescription.xml").write_text(HULL_OSP)
+    md_schema_osp.validate(str(tmp_path / "PaperHull_OspModelDescription.xml"))
+    probe = new_sim("probe")
+    probe.initialize(values=ship_values(variables, True))
+    hull_values = hull_parameters(probe)
+    h = 0.1
+    structure = f"""<?xml version="1.0" encoding="UTF-8"?>
+<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
+  <StartTime>0.0</StartTime><BaseStepSize>{h}</BaseStepSize><Algorithm>fixedStep</Algorithm>
+  <Simulators>
+    <Simulator name="ship" source="ElectricShip.fmu"><InitialValues>{initial_values(ship_values(variables, True))}</InitialValues></Simulator>
+    <Simulator name="hull" source="PaperHull.fmu"><InitialValues>{initial_values(hull_values)}</InitialValues></Simulator>
+  </Simulators>
+  <Connections>
+    <VariableConnection><Variable simulator="ship" name="actuators.N"/><Variable simulator="hull" name="N"/></VariableConnection>
+    <VariableGroupConnection><VariableGroup simulator="ship" name="vessel"/><VariableGroup simulator="hull" name="vessel"/></VariableGroupConnection>
+    <VariableGroupConnection><VariableGroup simulator="hull" name="heading"/><VariableGroup simulator="ship" name="vessel_heading"/></VariableGroupConnection>
+  </Connections>
+</OspSystemStructure>
+"""
+    (tmp_path / "OspSystemStructure.xml").write_text(structure)
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_osp_config_file(osp_path=str(tmp_path / "OspSystemStructure.xml"))
+    ship, hull = ex.slave_index_from_instance_name("ship"), ex.slave_index_from_instance_name("hull")
+    ref = {i: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for i in (ship, hull)}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    manip = CosimManipulator.create_override()
+    ex.add_manipulator(manip)
+    n = round(T_END / h)
+    ev = events(variables, h)
+    track = [ref[hull][q] for q in TRACK]
+    signals = [ref[ship][q] for q in SHIP_SIGNALS]
+    rows = []
+    for k in range(n):
+        for name, value in ev.get(k, {}).items():
+            setter = manip.slave_boolean_values if isinstance(value, bool) else manip.slave_real_values
+            assert setter(ship, [ref[ship][name]], [value])
+        assert ex.step()  # from t_k to t_k+1 (libcosim initializes in its first step)
+        rows.append(list(obs.last_real_values(hull, track)) + list(obs.last_real_values(ship, signals)))
+    coupled = np.array(rows)
+    assert ex.status().current_time == round(T_END * 1e9)
+    e = errors(coupled, closed_reference, h, first=1)
+    print("\nlibcosim, h = 0.1 s: " + ", ".join(f"{k} {v:.4g}" for k, v in e.items()))
+    psi_bound = T_END * e["dr_step"]
+    assert e["psi_deg"] < math.degrees(psi_bound), e
+    assert e["pos_m"] < e["travel_m"] * psi_bound + T_END * e["du_step"], e
+    assert e["P_in_rel"] < 0.005 and e["side_rel"] < 0.005, e
+    assert np.degrees(coupled[-1, 2]) > 45.0, "the hull turned under ElectricShip's forces"
+
+
+@pytest.fixture(scope="module")
+def md_schema_osp():
+    import xmlschema
+    return xmlschema.XMLSchema(str(Path(__file__).resolve().parents[2] / "tests/data/osp/OspModelDescription-1.0.1.xsd"))
