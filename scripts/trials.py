@@ -57,6 +57,10 @@ OTHER_INPUTS = [
     ("genset[1].trip_cmd", np.bool_, False),
     ("genset[2].trip_cmd", np.bool_, False),
     ("grid.P_available", np.float64, 0.0),
+    ("vessel.u", np.float64, 0.0),
+    ("vessel.v", np.float64, 0.0),
+    ("vessel.r", np.float64, 0.0),
+    ("vessel.psi", np.float64, 0.0),
 ]
 
 
