@@ -9,12 +9,13 @@
 //!    and frequency taken from the inputs;
 //! 4. machines: generator sets (P22)–(P23), propulsion motors (P26)–(P27), thruster motors;
 //! 5. propellers (docs/model.md §10), thrusters (P9)–(P21), pods and rudder (P35);
-//! 6. hull (P29)–(P34) and the trajectory.
+//! 6. hull (P29)–(P34) and the trajectory — or, with `hull.external`, the vessel's motion held
+//!    from the inputs and the track dead-reckoned (`external.rs`, docs/model.md §13b).
 //!
 //! Where each part lives: steps 1–4 and the measurement of the protection and the PMS in
 //! `electrical.rs`, the drives (converters, propulsion and thruster motors, soft starters,
 //! pitch servos, propellers, pods) in `drives.rs`, the hull model, rudder and trajectory in
-//! `hydro.rs`; the event functions in `events.rs`; breakers, relays and the PMS's discrete
+//! `hydro.rs`, the external-hull mode in `external.rs`; the event functions in `events.rs`; breakers, relays and the PMS's discrete
 //! actions with their serialization in `switchgear.rs`; the parameter checks and the derived
 //! quantities in `derived.rs`.
 //!
