@@ -262,6 +262,15 @@ def test_a_bad_velocity_input_is_refused(new_sim, variables, name, value, messag
     assert sim.get("propulsion[1].thrust") > 0.0
 
 
+def test_a_bad_velocity_frame_is_refused(new_sim):
+    log = LogRecorder()
+    sim = new_sim("frame", callbacks=log.callbacks)
+    sim.slave.setupExperiment(startTime=0.0)
+    sim.slave.enterInitializationMode()
+    assert status_of(sim.slave.setInteger, [sim.vr("vessel.velocity_frame")], [2]) == ERROR
+    assert any("vessel.velocity_frame = 2: above the declared max = 1" in r[3] for r in log.with_status(ERROR)), log.records
+
+
 def test_with_the_mmg_hull_the_screw_loads_are_the_actuator_forces(new_sim):
     """KVLCC2 (vessel.preset = 1, MMG hull, its screw driven in tandem by both motors) at its
     approach state: the external plant given the closed ship's motion delivers the closed ship's
