@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{068056e5-310f-8eaa-b288-ee3d5b7cc094}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{8b7436ff-f771-869a-ad6b-db73bcd5ab6b}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -131,6 +131,18 @@
     </ScalarVariable>
     <ScalarVariable name="genset[2].trip_cmd" valueReference="152" description="Trip command of generator set 2: true opens its breaker (latched; trip function 10), as a fault outside the model would" causality="input" variability="discrete">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].thrust_set" valueReference="170" description="Thrust set-point of pod 1 (useful thrust, N, + ahead along the pod&apos;s azimuth), used when plant.thrust_control; beyond the rated bollard thrust (astern: its astern value) it is clamped to it with a warning (docs/model.md section 12a)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].thrust_set" valueReference="171" description="Thrust set-point of pod 2 (useful thrust, N, + ahead along the pod&apos;s azimuth), used when plant.thrust_control; beyond the rated bollard thrust (astern: its astern value) it is clamped to it with a warning (docs/model.md section 12a)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.thrust_set" valueReference="172" description="Thrust set-point of the bow thruster (thrust T_Th, N, + to starboard), used when plant.thrust_control: non-zero starts the motor, the pitch follows; beyond the rated thrust (full pitch at rated speed) it is clamped to it with a warning" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.thrust_set" valueReference="173" description="Thrust set-point of the stern thruster (thrust T_Th, N, + to starboard), used when plant.thrust_control: non-zero starts the motor, the pitch follows; beyond the rated thrust (full pitch at rated speed) it is clamped to it with a warning" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ship.x" valueReference="1000" description="Position of G, earth frame, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -609,6 +621,18 @@
     <ScalarVariable name="maneuver.P_brake_max" valueReference="1712" description="Largest power in the propulsion converters&apos; braking resistors (both together) at an accepted integrator step since maneuver.start" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <ScalarVariable name="propulsion[1].thrust_available" valueReference="1800" description="Pod 1: useful thrust the drive can deliver now in the set-point&apos;s direction (N, &gt;= 0), within the motor&apos;s torque (converter.I_lim) and power (converter.P_lim), the PMS&apos;s spare power and at the present advance; 0 on a dead bus or a tripped converter; 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].thrust_available" valueReference="1801" description="Pod 2: useful thrust the drive can deliver now in the set-point&apos;s direction (N, &gt;= 0), within the motor&apos;s torque (converter.I_lim) and power (converter.P_lim), the PMS&apos;s spare power and at the present advance; 0 on a dead bus or a tripped converter; 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.thrust_available" valueReference="1802" description="Bow thruster: thrust T_Th it can deliver now (N, &gt;= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus); 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.thrust_available" valueReference="1803" description="Stern thruster: thrust T_Th it can deliver now (N, &gt;= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus, not fitted); 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
     <ScalarVariable name="ship.L" valueReference="10000" description="Length between perpendiculars L (length base)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="65.1"/>
     </ScalarVariable>
@@ -650,6 +674,9 @@
     </ScalarVariable>
     <ScalarVariable name="plant.thr_T_mech" valueReference="10106" description="Mechanical time constant of a thruster drive J ω_r²/P_r (s), kept when K_TR rescales the thruster" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="plant.thrust_control" valueReference="10107" description="Thrust control (docs/model.md section 12a): the pods take propulsion[j].thrust_set (N) through a shaft-speed controller and the tunnel thrusters bowThruster/sternThruster.thrust_set (N) through a pitch controller, instead of alpha_set, gamma_set and pitch_set; false (default) = the frequency and pitch set-points" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="grid.external" valueReference="10200" description="true: the generator sets are out and the bus is supplied from outside (grid.U_pu, grid.f_pu)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
@@ -1485,6 +1512,18 @@
     <ScalarVariable name="maneuver.zigzag_by_rudder" valueReference="15901" description="The zig-zag (maneuver.kind = 1) commands the rudder, not the pods: true when the hull model carries its own rudder (hull.model = 1 with mmg.A_R &gt; 0, e.g. vessel.preset = 1 KVLCC2)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="propulsion.thrust_rated" valueReference="16000" description="Rated ahead thrust of a pod (useful thrust, N): the bollard thrust at the speed converter.P_lim and converter.I_lim allow; propulsion[j].thrust_set is clamped to it (docs/model.md section 12a)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion.thrust_rated_astern" valueReference="16001" description="Rated astern thrust of a pod (magnitude, N): propulsion[j].thrust_set is clamped to minus it" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.thrust_rated" valueReference="16002" description="Rated thrust T_Th of the bow thruster (N): full pitch at rated speed, at rest; bowThruster.thrust_set is clamped to +- it" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.thrust_rated" valueReference="16003" description="Rated thrust T_Th of the stern thruster (N; 0 = none fitted): sternThruster.thrust_set is clamped to +- it" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.rtol" valueReference="19000" description="Runge-Kutta-Merson relative tolerance (fmi2SetupExperiment&apos;s tolerance overrides it when defined)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="1e-6"/>
     </ScalarVariable>
@@ -1515,10 +1554,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -1674,14 +1709,18 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
-      <Unknown index="466"/>
-      <Unknown index="467"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
@@ -1837,17 +1876,16 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
       <Unknown index="178"/>
-      <Unknown index="358"/>
-      <Unknown index="428"/>
-      <Unknown index="429"/>
-      <Unknown index="430"/>
-      <Unknown index="431"/>
-      <Unknown index="432"/>
-      <Unknown index="433"/>
-      <Unknown index="434"/>
-      <Unknown index="435"/>
-      <Unknown index="436"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="186"/>
+      <Unknown index="367"/>
       <Unknown index="437"/>
       <Unknown index="438"/>
       <Unknown index="439"/>
@@ -1879,6 +1917,19 @@
       <Unknown index="465"/>
       <Unknown index="466"/>
       <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

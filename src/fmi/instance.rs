@@ -115,6 +115,9 @@ pub struct Instance {
     /// External grid: the supply state (lost?) last reported in the log, so that a loss and
     /// a return of the supply are logged once each. Part of the log, not of the FMU state.
     supply_logged: bool,
+    /// The thrust set-points last warned about as beyond their rating (`clamps.rs`). Part of
+    /// the log, not of the FMU state.
+    clamps_warned: super::clamps::Warned,
     /// The FMU states this instance handed out and the host has not freed, by the serial
     /// number of their handle (`registry`); freed with the instance.
     pub states: HashMap<u64, Core>,
@@ -128,6 +131,7 @@ impl Instance {
             resource_dir,
             core: Core::default(),
             supply_logged: false,
+            clamps_warned: Default::default(),
             states: HashMap::new(),
         }
     }
@@ -371,6 +375,7 @@ impl Instance {
             }
         }
         self.log_supply_change();
+        let clamped = self.warn_clamps();
         let core = &mut self.core;
         let Some(plant) = core.plant.as_mut() else {
             return Err(Failure::error("no plant in state stepComplete (internal error)"));
@@ -392,6 +397,7 @@ impl Instance {
                 core.time = t_end;
                 core.y = y;
                 core.last_step = Status::Ok;
+                let status = if clamped { Status::Warning } else { Status::Ok };
                 // formatted only when the category is on (≈ 1 µs per call otherwise spent for nothing)
                 if self.logger.is_enabled(LogCategory::Solver) {
                     self.logger.log(
@@ -403,7 +409,7 @@ impl Instance {
                         ),
                     );
                 }
-                Ok(Status::Ok)
+                Ok(status)
             }
             Err(e) => {
                 let bound = if matches!(e, SolverError::TooManySteps { .. }) {
@@ -421,6 +427,21 @@ impl Instance {
                 )))
             }
         }
+    }
+
+    /// Thrust control: logs (status fmi2Warning) a thrust set-point beyond its rating, once
+    /// per new value (`clamps.rs`); true when it did.
+    fn warn_clamps(&mut self) -> bool {
+        let Some(plant) = self.core.plant.as_ref() else { return false };
+        if !self.core.data.params.plant.thrust_control {
+            return false;
+        }
+        let lines = super::clamps::warnings(&plant.thrust_ratings(), &self.core.data.inputs, &mut self.clamps_warned);
+        for l in &lines {
+            let m = format!("t = {} s: {l}", self.core.time);
+            self.logger.log(Status::Warning, LogCategory::for_status(Status::Warning), &m);
+        }
+        !lines.is_empty()
     }
 
     /// External grid: logs (category `logEvents`) a loss or a return of the supply when the

@@ -22,6 +22,7 @@
 //! changes, with nothing to bump by hand. It is printed as a UUID of version 8 (RFC 9562,
 //! "custom") in braces.
 
+pub mod clamps;
 pub mod estimate_log;
 pub mod export;
 pub mod instance;

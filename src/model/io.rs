@@ -43,6 +43,13 @@ pub struct Inputs {
     /// Trip command per generator set (an imposed trip, e.g. a fault outside the model):
     /// while true the set's breaker is opened and latched open (protection function 10).
     pub trip_cmd: [bool; MAX_SETS],
+    /// Thrust set-point per pod (N, useful thrust, signed: + ahead along the pod's azimuth),
+    /// used instead of `alpha_set` when `plant.thrust_control` is on (docs/model.md §12a).
+    pub thrust_set: [f64; N_PROP],
+    /// Thrust set-point per tunnel thruster (N, thruster thrust T_Th, + to starboard), used
+    /// instead of `thr_pitch_set` when `plant.thrust_control` is on; a non-zero set-point
+    /// also starts the motor (as `thr_gamma_set` = 1 does).
+    pub thr_thrust_set: [f64; N_THR],
 }
 
 impl Default for Inputs {
@@ -60,6 +67,8 @@ impl Default for Inputs {
             grid_p_available_w: 0.0,
             hotel_scale: 1.0,
             trip_cmd: [false; MAX_SETS],
+            thrust_set: [0.0; N_PROP],
+            thr_thrust_set: [0.0; N_THR],
         }
     }
 }
@@ -128,6 +137,10 @@ pub struct PropulsionOut {
     /// Power dissipated in the converter's braking resistor (W; diode front end, motor
     /// generating; 0 otherwise).
     pub p_brake_w: f64,
+    /// Useful thrust the drive can deliver now in the set-point's direction (N, magnitude):
+    /// within the motor's torque and power, the converter's current and the PMS's spare
+    /// power, at the present advance (thrust control only, else 0; docs/model.md §12a).
+    pub thrust_available_n: f64,
 }
 
 /// Per tunnel thruster.
@@ -161,6 +174,10 @@ pub struct ThrusterOut {
     pub p_loss_w: f64,
     /// A start request is held back by the power management (too little spare power).
     pub start_blocked: bool,
+    /// Thrust T_Th the thruster can deliver now (N, magnitude): its rated thrust at the
+    /// present speed once the motor is up and the pitch released, else 0 (thrust control
+    /// only, else 0; docs/model.md §12a).
+    pub thrust_available_n: f64,
 }
 
 /// Maneuver indicators, measured from the moment `maneuver_start` turns true (m; 0 until

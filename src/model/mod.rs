@@ -35,6 +35,7 @@ pub mod rudder;
 pub mod suction;
 pub mod tandem;
 pub mod thruster;
+pub mod thrust_control;
 pub mod zigzag;
 pub mod vessel;
 

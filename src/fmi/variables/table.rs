@@ -111,6 +111,12 @@ macro_rules! effective_real {
 
 const MAX_SETS_F: f64 = MAX_SETS as f64;
 
+/// The thrust ratings of the parameters in `d` (all 0 where they cannot be sized).
+fn ratings(d: &Data) -> crate::model::plant::ThrustRatings {
+    crate::model::plant::thrust_ratings_of(&d.params)
+        .unwrap_or(crate::model::plant::ThrustRatings { pod_ahead_n: 0.0, pod_astern_n: 0.0, thr_n: [0.0; 2] })
+}
+
 /// The variable table, sorted by value reference.
 #[rustfmt::skip]
 pub const VARIABLES: &[Var] = &[
@@ -132,6 +138,11 @@ pub const VARIABLES: &[Var] = &[
     input_real!(150, "plant.hotel_scale", inputs.hotel_scale).unit("1").min(0.0).max(10.0).desc("Scale of the hotel load: hotel admittance = hotel_scale * (plant.P_hotel - j plant.Q_hotel) / U_r^2 (constant impedance); a step of it is a load step"),
     input_bool!(151, "genset[1].trip_cmd", inputs.trip_cmd[0]).desc("Trip command of generator set 1: true opens its breaker (latched; trip function 10), as a fault outside the model would"),
     input_bool!(152, "genset[2].trip_cmd", inputs.trip_cmd[1]).desc("Trip command of generator set 2: true opens its breaker (latched; trip function 10), as a fault outside the model would"),
+    // ---- inputs: thrust set-points of the thrust control (170–179; docs/model.md §12a) ----
+    input_real!(170, "propulsion[1].thrust_set", inputs.thrust_set[0]).unit("N").display("kN").desc("Thrust set-point of pod 1 (useful thrust, N, + ahead along the pod's azimuth), used when plant.thrust_control; beyond the rated bollard thrust (astern: its astern value) it is clamped to it with a warning (docs/model.md section 12a)"),
+    input_real!(171, "propulsion[2].thrust_set", inputs.thrust_set[1]).unit("N").display("kN").desc("Thrust set-point of pod 2 (useful thrust, N, + ahead along the pod's azimuth), used when plant.thrust_control; beyond the rated bollard thrust (astern: its astern value) it is clamped to it with a warning (docs/model.md section 12a)"),
+    input_real!(172, "bowThruster.thrust_set", inputs.thr_thrust_set[0]).unit("N").display("kN").desc("Thrust set-point of the bow thruster (thrust T_Th, N, + to starboard), used when plant.thrust_control: non-zero starts the motor, the pitch follows; beyond the rated thrust (full pitch at rated speed) it is clamped to it with a warning"),
+    input_real!(173, "sternThruster.thrust_set", inputs.thr_thrust_set[1]).unit("N").display("kN").desc("Thrust set-point of the stern thruster (thrust T_Th, N, + to starboard), used when plant.thrust_control: non-zero starts the motor, the pitch follows; beyond the rated thrust (full pitch at rated speed) it is clamped to it with a warning"),
 
     // ---- outputs: ship (1000–1099) ----
     output_real!(1000, "ship.x", outputs.x_m).unit("m").desc("Position of G, earth frame, north"),
@@ -308,6 +319,11 @@ pub const VARIABLES: &[Var] = &[
     output_real!(1710, "propulsion[1].P_brake", outputs.prop[0].p_brake_w).unit("W").display("kW").desc("Converter 1: power dissipated in its braking resistor (diode front end, motor generating)"),
     output_real!(1711, "propulsion[2].P_brake", outputs.prop[1].p_brake_w).unit("W").display("kW").desc("Converter 2: power dissipated in its braking resistor (diode front end, motor generating)"),
     output_real!(1712, "maneuver.P_brake_max", outputs.maneuver.p_brake_max_w).unit("W").display("kW").desc("Largest power in the propulsion converters' braking resistors (both together) at an accepted integrator step since maneuver.start"),
+    // ---- outputs: thrust control (1800–1809; docs/model.md §12a) ----
+    output_real!(1800, "propulsion[1].thrust_available", outputs.prop[0].thrust_available_n).unit("N").display("kN").desc("Pod 1: useful thrust the drive can deliver now in the set-point's direction (N, >= 0), within the motor's torque (converter.I_lim) and power (converter.P_lim), the PMS's spare power and at the present advance; 0 on a dead bus or a tripped converter; 0 unless plant.thrust_control"),
+    output_real!(1801, "propulsion[2].thrust_available", outputs.prop[1].thrust_available_n).unit("N").display("kN").desc("Pod 2: useful thrust the drive can deliver now in the set-point's direction (N, >= 0), within the motor's torque (converter.I_lim) and power (converter.P_lim), the PMS's spare power and at the present advance; 0 on a dead bus or a tripped converter; 0 unless plant.thrust_control"),
+    output_real!(1802, "bowThruster.thrust_available", outputs.thr[0].thrust_available_n).unit("N").display("kN").desc("Bow thruster: thrust T_Th it can deliver now (N, >= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus); 0 unless plant.thrust_control"),
+    output_real!(1803, "sternThruster.thrust_available", outputs.thr[1].thrust_available_n).unit("N").display("kN").desc("Stern thruster: thrust T_Th it can deliver now (N, >= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus, not fitted); 0 unless plant.thrust_control"),
 
     // ---- parameters: ship (10000–10099) ----
     param_real!(10000, "ship.L", params.ship.length).unit("m").min(0.0).desc("Length between perpendiculars L (length base)"),
@@ -325,6 +341,7 @@ pub const VARIABLES: &[Var] = &[
     param_real!(10104, "plant.omega_set", params.plant.omega_set).unit("1").min(0.0).desc("Speed set-point of the governors, per unit of rated engine speed"),
     param_real!(10105, "plant.U_set", params.plant.u_set).unit("1").min(0.0).desc("Voltage set-point of the AVRs, per unit of rated voltage"),
     param_real!(10106, "plant.thr_T_mech", params.plant.thr_t_mech_s).unit("s").min(0.0).desc("Mechanical time constant of a thruster drive J ω_r²/P_r (s), kept when K_TR rescales the thruster"),
+    param_bool!(10107, "plant.thrust_control", params.plant.thrust_control).desc("Thrust control (docs/model.md section 12a): the pods take propulsion[j].thrust_set (N) through a shaft-speed controller and the tunnel thrusters bowThruster/sternThruster.thrust_set (N) through a pitch controller, instead of alpha_set, gamma_set and pitch_set; false (default) = the frequency and pitch set-points"),
     // ---- parameters: external grid (10200–10299) ----
     param_bool!(10200, "grid.external", params.grid.external).desc("true: the generator sets are out and the bus is supplied from outside (grid.U_pu, grid.f_pu)"),
     param_real!(10201, "grid.U_min", params.grid.u_min_pu).unit("1").min(0.0).max(1.0).desc("External grid: under-voltage level, per unit; below it the supply counts as lost (converters block and restart flying, thruster starters drop out and soft-start again, pms.blackout)"),
@@ -630,6 +647,11 @@ pub const VARIABLES: &[Var] = &[
     // ---- outputs: the zig-zag's steering (15900–15999) ----
     output_real!(15900, "maneuver.rudder_cmd", outputs.maneuver.rudder_cmd).unit("rad").display("deg").desc("Rudder set-point in force: the zig-zag's command while maneuver.kind = 1 executes on a vessel that steers by its rudder (maneuver.zigzag_by_rudder), else rudder.angle_set"),
     output_bool!(15901, "maneuver.zigzag_by_rudder", outputs.maneuver.zigzag_by_rudder).desc("The zig-zag (maneuver.kind = 1) commands the rudder, not the pods: true when the hull model carries its own rudder (hull.model = 1 with mmg.A_R > 0, e.g. vessel.preset = 1 KVLCC2)"),
+    // ---- calculated parameters: thrust control's ratings (16000–16099; docs/model.md §12a) ----
+    Var::new(16000, "propulsion.thrust_rated", Access::Real { get: |d| ratings(d).pod_ahead_n, set: None }, Causality::CalculatedParameter, Variability::Fixed, Some(Initial::Calculated)).unit("N").display("kN").desc("Rated ahead thrust of a pod (useful thrust, N): the bollard thrust at the speed converter.P_lim and converter.I_lim allow; propulsion[j].thrust_set is clamped to it (docs/model.md section 12a)"),
+    Var::new(16001, "propulsion.thrust_rated_astern", Access::Real { get: |d| ratings(d).pod_astern_n, set: None }, Causality::CalculatedParameter, Variability::Fixed, Some(Initial::Calculated)).unit("N").display("kN").desc("Rated astern thrust of a pod (magnitude, N): propulsion[j].thrust_set is clamped to minus it"),
+    Var::new(16002, "bowThruster.thrust_rated", Access::Real { get: |d| ratings(d).thr_n[0], set: None }, Causality::CalculatedParameter, Variability::Fixed, Some(Initial::Calculated)).unit("N").display("kN").desc("Rated thrust T_Th of the bow thruster (N): full pitch at rated speed, at rest; bowThruster.thrust_set is clamped to +- it"),
+    Var::new(16003, "sternThruster.thrust_rated", Access::Real { get: |d| ratings(d).thr_n[1], set: None }, Causality::CalculatedParameter, Variability::Fixed, Some(Initial::Calculated)).unit("N").display("kN").desc("Rated thrust T_Th of the stern thruster (N; 0 = none fitted): sternThruster.thrust_set is clamped to +- it"),
     // ---- parameters: solver (19000–19099) ----
     param_real!(19000, "solver.rtol", tolerances.rtol).unit("1").min(0.0).max(1.0).desc("Runge-Kutta-Merson relative tolerance (fmi2SetupExperiment's tolerance overrides it when defined)"),
     param_real!(19001, "solver.atol", tolerances.atol).unit("1").min(0.0).desc("Runge-Kutta-Merson absolute tolerance, on the per-unit state"),

@@ -4,7 +4,7 @@
 use super::{Params, N_PROP, N_SET_ELEMENTS, N_THR};
 use crate::model::complex::C64;
 use crate::model::error::ModelError;
-use crate::model::{genset, hull, hull_model, math, motor, protection, thruster};
+use crate::model::{genset, hull, hull_model, math, motor, protection, thrust_control, thruster};
 use crate::units::{Bases, RPM_PER_REV_PER_S};
 
 /// Quantities derived once from the parameters.
@@ -41,6 +41,10 @@ pub(super) struct Derived {
     /// A set running at no load at the set-points (the state of a standby set at its
     /// connection).
     pub(super) set_noload: genset::State,
+    /// The pods' thrust characteristic and rated thrusts (`thrust_control.rs`).
+    pub(super) pod_rating: thrust_control::PodRating,
+    /// Rated thrust T_Th of each tunnel thruster (N; `thrust_control::tunnel_rated_n`).
+    pub(super) thr_rated_thrust_n: [f64; N_THR],
 }
 
 
@@ -126,13 +130,15 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,
+        pod_rating: thrust_control::pod_rating(&params.propeller, &super::thrust::pod_limits(params)),
+        thr_rated_thrust_n: thr.map(|t| thrust_control::tunnel_rated_n(&t)),
     })
 }
 
 /// The thrusters sized by their shares K_TR, K_TR_stern of the propulsion power (docs/model.md
 /// §11) and their motors re-rated to them: (thrusters, motors, present, rated points).
 #[allow(clippy::type_complexity)]
-fn size_thrusters(
+pub(super) fn size_thrusters(
     params: &Params,
 ) -> Result<([thruster::Params; N_THR], [motor::MotorParams; N_THR], [bool; N_THR], [motor::RatedPoint; N_THR]), ModelError> {
     let pl = params.plant;

@@ -85,6 +85,7 @@ impl Plant {
                 azimuth: az,
                 tripped: false,
                 p_brake_w: motor::brake_power_pu(&p.conv, n.prop_y[j], gamma) * d.prop_rated.s_base_va * n.u2,
+                thrust_available_n: if self.thrust_mode() { self.pod_available_n(j, hs.vx, mp.p_shaft_w, &ev.meas) } else { 0.0 },
             };
         }
     }
@@ -114,7 +115,7 @@ impl Plant {
             let v_ax = thruster::v_axial(tp, hs.vy * b.speed, hs.omega * b.yaw_rate(), b.length);
             let fr = thruster::forces_with(tp, &d.thr_factors[h], b, pd, n_rps, v_ship, v_ax);
             ev.dy[GAMMA_TH + h] = motor::soft_start_rate(&p.soft_starter, b, gam, self.thr_command(h));
-            ev.dy[PITCH + h] = thruster::pitch_rate(tp, b, pd, self.inputs.thr_pitch_set[h], self.thr_ready[h]);
+            ev.dy[PITCH + h] = thruster::pitch_rate(tp, b, pd, self.thr_pitch_command(h, om), self.thr_ready[h]);
             ev.dy[OMEGA_TH + h] = motor::shaft_rate(d.thr_n_m[h], tm, mp.torque_pu, fr.torque_pu, om);
             if n.blocked {
                 ev.dy[GAMMA_TH + h] = grid::starter_dropout_rate(b, p.soft_starter.tau_s, gam);
@@ -138,6 +139,7 @@ impl Plant {
                 p_shaft_w: mp.p_shaft_w,
                 p_loss_w: mp.losses_w,
                 start_blocked: false,
+                thrust_available_n: if self.thrust_mode() { self.thr_available_n(h, om, ev.meas.live && !n.blocked) } else { 0.0 },
             };
         }
     }

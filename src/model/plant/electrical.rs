@@ -61,7 +61,7 @@ impl Plant {
         let blocked = external && supply.lost;
         let bus_freq = if external { supply.f_pu } else { gs.omega_d };
         // a tripped converter's inverter is blocked: no voltage, the frequency ramps to 0
-        let alpha_set: [f64; N_PROP] = std::array::from_fn(|j| if self.sw.conv_tripped[j] { 0.0 } else { u.alpha_set[j] });
+        let alpha_set: [f64; N_PROP] = std::array::from_fn(|j| if self.sw.conv_tripped[j] { 0.0 } else { self.alpha_command(j, hs.vx) });
         let mut n = Network {
             hs,
             v_pu,

@@ -51,7 +51,9 @@ pub mod events;
 mod hydro;
 mod params;
 mod switchgear;
+mod thrust;
 pub use params::{GridParams, Params, PlantParams, ShipParams};
+pub use thrust::{thrust_ratings_of, ThrustRatings};
 use derived::Derived;
 use switchgear::Switchgear;
 
@@ -154,6 +156,10 @@ impl Plant {
         let (params, warnings) = super::hull_estimate::apply(&params)?;
         derived::validate(&params)?;
         let d = derived::derive(&params)?;
+        if params.plant.thrust_control && d.mmg.as_ref().is_some_and(|m| m.ship.c.d_p > 0.0) {
+            let reason = "needs the pods' own propellers: not with the hull model's screw (mmg.D_P > 0)";
+            return Err(ModelError::BadParameter { name: "plant.thrust_control", value: 1.0, reason });
+        }
         Ok(Plant {
             params,
             inputs: Inputs::default(),
@@ -215,7 +221,7 @@ impl Plant {
     /// the start is released, 0 while it is not.
     fn thr_command(&self, h: usize) -> f64 {
         if self.sw.thr_permit[h] {
-            self.inputs.thr_gamma_set[h]
+            self.thr_gamma_command(h)
         } else {
             0.0
         }

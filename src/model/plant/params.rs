@@ -64,6 +64,10 @@ pub struct PlantParams {
     /// Mechanical time constant of a thruster drive J ω_r²/P_r (s), kept when K_TR rescales
     /// the thruster. Default 1.0 s.
     pub thr_t_mech_s: f64,
+    /// Thrust control (docs/model.md §12a): the pods and tunnel thrusters take thrust
+    /// set-points in N (`Inputs::thrust_set`, `Inputs::thr_thrust_set`) through their local
+    /// thrust controllers instead of the frequency and pitch set-points. Default false.
+    pub thrust_control: bool,
 }
 
 impl Default for PlantParams {
@@ -76,6 +80,7 @@ impl Default for PlantParams {
             omega_set: 1.0,
             u_set: 1.0,
             thr_t_mech_s: 1.0,
+            thrust_control: false,
         }
     }
 }

@@ -424,7 +424,7 @@ impl Plant {
             if !self.d.thr_present[h] {
                 continue;
             }
-            let requested = self.inputs.thr_gamma_set[h] > 0.0; // NaN: not requested
+            let requested = self.thr_requested(h); // NaN: not requested
             if !requested {
                 self.sw.thr_permit[h] = false;
                 self.sw.thr_blocked[h] = false;

@@ -1,0 +1,128 @@
+//! The plant's side of the thrust controllers (docs/model.md §12a, `thrust_control.rs`): the
+//! drives' set-points in thrust mode (`plant.thrust_control`), the thrusts available now and
+//! the ratings the set-points are clamped to. With thrust control off every set-point is the
+//! input as before.
+
+use super::{Meas, Params, Plant, N_PROP, N_THR};
+use crate::model::thrust_control::{self as tc, PodLimits};
+
+/// The static limits of a pod's speed reference: `converter.P_lim` and the torque of
+/// `converter.I_lim` (`PodLimits`).
+pub(super) fn pod_limits(p: &Params) -> PodLimits {
+    PodLimits { p_max: p.conv.p_lim, m_max: p.conv.i_lim }
+}
+
+/// The thrusts the thrust set-points are clamped to (N, magnitudes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThrustRatings {
+    /// A pod's rated ahead (bollard) useful thrust.
+    pub pod_ahead_n: f64,
+    /// A pod's rated astern useful thrust.
+    pub pod_astern_n: f64,
+    /// Each tunnel thruster's rated thrust T_Th (0: not fitted).
+    pub thr_n: [f64; N_THR],
+}
+
+/// The ratings of the parameter set `p` (the thrusters sized by K_TR as the plant sizes
+/// them); `None` where the parameters cannot be sized (the plant refuses them then).
+pub fn thrust_ratings_of(p: &Params) -> Option<ThrustRatings> {
+    let (thr, _, present, _) = super::derived::size_thrusters(p).ok()?;
+    let f = p.propeller.k_p * p.ship.force_base(&p.prop_motor);
+    let r = tc::pod_rating(&p.propeller, &pod_limits(p));
+    Some(ThrustRatings {
+        pod_ahead_n: r.rated_ahead * f,
+        pod_astern_n: r.rated_astern * f,
+        thr_n: std::array::from_fn(|h| if present[h] { tc::tunnel_rated_n(&thr[h]) } else { 0.0 }),
+    })
+}
+
+impl Plant {
+    /// Thrust control in use (`plant.thrust_control`).
+    pub(super) fn thrust_mode(&self) -> bool {
+        self.params.plant.thrust_control
+    }
+
+    /// A pod's nominal useful thrust K_P F_b (N): the base of its per-unit thrust.
+    fn pod_thrust_base_n(&self) -> f64 {
+        self.params.propeller.k_p * self.d.bases.force
+    }
+
+    /// The ratings the thrust set-points are clamped to (for the FMI layer's warning).
+    pub fn thrust_ratings(&self) -> ThrustRatings {
+        let f = self.pod_thrust_base_n();
+        let r = &self.d.pod_rating;
+        ThrustRatings {
+            pod_ahead_n: r.rated_ahead * f,
+            pod_astern_n: r.rated_astern * f,
+            thr_n: std::array::from_fn(|h| if self.d.thr_present[h] { self.d.thr_rated_thrust_n[h] } else { 0.0 }),
+        }
+    }
+
+    /// The converter frequency set-point of pod `j` before the trips: the input `alpha_set`,
+    /// or in thrust mode the speed controller's (`thrust_control::pod_speed_ref`,
+    /// `alpha_of_speed`) at the advance `v_a` (per unit).
+    pub(super) fn alpha_command(&self, j: usize, v_a: f64) -> f64 {
+        if !self.thrust_mode() {
+            return self.inputs.alpha_set[j];
+        }
+        let p = &self.params;
+        let t_pu = self.inputs.thrust_set[j] / self.pod_thrust_base_n();
+        let w = tc::pod_speed_ref(&p.propeller, &self.d.pod_rating, &pod_limits(p), t_pu, v_a);
+        tc::alpha_of_speed(&p.propeller, p.prop_motor.s_r, w, v_a)
+    }
+
+    /// Is a start of thruster `h` requested: `gamma_set` > 0, or in thrust mode a non-zero
+    /// thrust set-point (NaN: not requested)?
+    pub(super) fn thr_requested(&self, h: usize) -> bool {
+        let t = self.inputs.thr_thrust_set[h];
+        self.inputs.thr_gamma_set[h] > 0.0 || (self.thrust_mode() && t.abs() > 0.0)
+    }
+
+    /// The soft-starter command of thruster `h` while its start is released: `gamma_set`, or
+    /// 1 in thrust mode while a thrust is asked.
+    pub(super) fn thr_gamma_command(&self, h: usize) -> f64 {
+        let t = self.inputs.thr_thrust_set[h];
+        if self.thrust_mode() && t.abs() > 0.0 {
+            1.0
+        } else {
+            self.inputs.thr_gamma_set[h]
+        }
+    }
+
+    /// The pitch set-point of thruster `h` at its motor speed `omega_pu`: the input
+    /// `pitch_set`, or in thrust mode the pitch of the thrust set-point
+    /// (`thrust_control::tunnel_pitch`).
+    pub(super) fn thr_pitch_command(&self, h: usize, omega_pu: f64) -> f64 {
+        if self.thrust_mode() {
+            tc::tunnel_pitch(&self.d.thr[h], self.inputs.thr_thrust_set[h], omega_pu)
+        } else {
+            self.inputs.thr_pitch_set[h]
+        }
+    }
+
+    /// The useful thrust pod `j` can deliver now (N, magnitude) at the advance `v_a` (per
+    /// unit) with its shaft power `p_shaft_w` (W) on the measurement `m`: 0 on a dead bus or
+    /// a tripped converter; with the PMS in service its power limit is the smaller of
+    /// `converter.P_lim` and the pod's present shaft power plus its share of the spare power
+    /// (spare split equally between the converters not tripped, times the converter's η).
+    pub(super) fn pod_available_n(&self, j: usize, v_a: f64, p_shaft_w: f64, m: &Meas) -> f64 {
+        if self.sw.conv_tripped[j] || !m.live {
+            return 0.0;
+        }
+        let p = &self.params;
+        let mut lim = pod_limits(p);
+        if p.pms.enabled && m.available_w > 0.0 {
+            let n = (0..N_PROP).filter(|&i| !self.sw.conv_tripped[i]).count().max(1) as f64;
+            let budget_w = p_shaft_w.max(0.0) + p.conv.eta * (m.available_w - m.load_w) / n;
+            lim.p_max = lim.p_max.min((budget_w / p.prop_motor.p_rated_w).max(0.0));
+        }
+        let s = if self.inputs.thrust_set[j] < 0.0 { -1.0 } else { 1.0 };
+        tc::pod_available(&p.propeller, &lim, s, v_a) * self.pod_thrust_base_n()
+    }
+
+    /// The thrust T_Th thruster `h` can deliver now (N, magnitude) at its motor speed
+    /// `omega_pu`: its rated thrust at that speed once the pitch is released, 0 on a dead bus.
+    pub(super) fn thr_available_n(&self, h: usize, omega_pu: f64, live: bool) -> f64 {
+        tc::tunnel_available_n(&self.d.thr[h], omega_pu, live && self.thr_ready[h])
+    }
+}
