@@ -282,3 +282,17 @@ def test_frequency_mode_ignores_thrust_set_points(new_sim):
         runs.append(sim.outputs())
         assert sim.get("propulsion[1].thrust_available") == 0.0
     assert runs[0] == runs[1]
+
+
+def test_refused_with_the_hull_models_own_screw(new_sim):
+    """KVLCC2 (vessel.preset 1) is driven through the MMG hull's own screw (mmg.D_P > 0): the
+    pods' thrust controllers have nothing to drive, so the parameter set is refused."""
+    rec = LogRecorder()
+    sim = new_sim(callbacks=rec.callbacks, logging_on=True)
+    sim.slave.setupExperiment(startTime=0.0)
+    sim.slave.enterInitializationMode()
+    sim.set("vessel.preset", 1)
+    assert sim.get("mmg.D_P") > 0.0
+    sim.set("plant.thrust_control", True)
+    assert status_of(sim.slave.exitInitializationMode) == ERROR
+    assert any("plant.thrust_control" in r[3] and "mmg.D_P" in r[3] for r in rec.with_status(ERROR)), rec.records
