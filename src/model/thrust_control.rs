@@ -164,7 +164,7 @@ pub fn tunnel_rated_n(tp: &thruster::Params) -> f64 {
 /// the interlock holds the pitch at 0 anyway): the pitch at which the bollard characteristic
 /// at that speed gives |T_Th| = |t_n|, the set-point first clamped to the rated thrust, the
 /// pitch to ±PD_max; the k_p of (P11) with its blend rises with the pitch on [0, PD_max]
-/// (bisection). The speed corrects the thrust for the motor's slip (a lightly loaded
+/// ([`invert_rising`]). The speed corrects the thrust for the motor's slip (a lightly loaded
 /// thruster motor runs 1–2 % above rated speed, 2–4 % more thrust).
 pub fn tunnel_pitch(tp: &thruster::Params, t_n: f64, omega_pu: f64) -> f64 {
     let rated = tunnel_rated_n(tp);
@@ -180,16 +180,40 @@ pub fn tunnel_pitch(tp: &thruster::Params, t_n: f64, omega_pu: f64) -> f64 {
     if target >= kp_bollard(tp, tp.pd_max) {
         return t.signum() * tp.pd_max;
     }
-    let (mut lo, mut hi) = (0.0, tp.pd_max);
+    t.signum() * invert_rising(|x| kp_bollard(tp, x) - target, 0.0, tp.pd_max)
+}
+
+/// The root of `f`, rising on [`a`, `b`] with f(a) < 0 ≤ f(b), by the Illinois variant of
+/// regula falsi (superlinear; 6–10 evaluations to 1e-14 of the interval for the smooth k_p
+/// here, against 48 of a bisection); it keeps the bracket, so it cannot leave [a, b].
+fn invert_rising(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    let (mut fa, mut fb) = (f(a), f(b));
+    let tol = 1e-14 * (b - a);
+    let mut side = 0;
     for _ in 0..BISECT {
-        let mid = 0.5 * (lo + hi);
-        if kp_bollard(tp, mid) < target {
-            lo = mid;
+        let x = if fb > fa { (a * fb - b * fa) / (fb - fa) } else { 0.5 * (a + b) };
+        let x = if x > a && x < b { x } else { 0.5 * (a + b) };
+        let fx = f(x);
+        if fx < 0.0 {
+            a = x;
+            fa = fx;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
         } else {
-            hi = mid;
+            b = x;
+            fb = fx;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if b - a <= tol || fx == 0.0 {
+            return x;
         }
     }
-    t.signum() * 0.5 * (lo + hi)
+    0.5 * (a + b)
 }
 
 /// The thrust the tunnel thruster can deliver now (N, magnitude): its rated thrust at the

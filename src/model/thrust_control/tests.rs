@@ -140,3 +140,26 @@ fn tunnel_pitch_gives_the_thrust_asked_for() {
     assert_eq!(tunnel_available_n(&tp, 1.0, false), 0.0);
     assert!((tunnel_available_n(&tp, 0.9, true) - 0.81 * rated).abs() < 1e-9 * rated);
 }
+
+#[test]
+fn illinois_finds_the_pitch_in_few_evaluations() {
+    let tp = bow();
+    let top = kp_bollard(&tp, tp.pd_max);
+    let mut worst = 0;
+    for i in 1..100 {
+        let target = top * i as f64 / 100.0;
+        let n = std::cell::Cell::new(0);
+        let x = invert_rising(
+            |x| {
+                n.set(n.get() + 1);
+                kp_bollard(&tp, x) - target
+            },
+            0.0,
+            tp.pd_max,
+        );
+        assert!((kp_bollard(&tp, x) - target).abs() <= 1e-12 * top, "{i}: {x}");
+        worst = worst.max(n.get());
+    }
+    assert!(worst <= 16, "{worst} evaluations");
+    eprintln!("Illinois: at most {worst} evaluations");
+}
