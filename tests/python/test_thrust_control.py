@@ -296,3 +296,19 @@ def test_refused_with_the_hull_models_own_screw(new_sim):
     sim.set("plant.thrust_control", True)
     assert status_of(sim.slave.exitInitializationMode) == ERROR
     assert any("plant.thrust_control" in r[3] and "mmg.D_P" in r[3] for r in rec.with_status(ERROR)), rec.records
+
+
+def test_stern_thruster_when_fitted(new_sim):
+    """A stern thruster (plant.K_TR_stern = 0.05, 162 kW) is run the same way; with none fitted
+    (the default) its rating is 0 and a set-point is clamped to 0."""
+    sim = thrust_mode(new_sim)
+    assert sim.get("sternThruster.thrust_rated") == 0.0
+    sim = thrust_mode(new_sim, values={"plant.K_TR_stern": 0.05})
+    rated = sim.get("sternThruster.thrust_rated")
+    # thrust ∝ power at constant tip speed (docs/model.md §11.6): 162 kW / 150 kW of the bow's
+    assert rated == pytest.approx(sim.get("bowThruster.thrust_rated") * 0.05 / sim.get("plant.K_TR"), rel=1e-9)
+    sim.set("sternThruster.thrust_set", -0.4 * rated)
+    record(sim, 30.0, [])
+    assert sim.get("sternThruster.thrust") == pytest.approx(-0.4 * rated, rel=0.02)
+    assert sim.get("sternThruster.thrust_available") == pytest.approx(rated, rel=1e-9)
+    assert sim.get("sternThruster.pitch") < 0.0

@@ -126,3 +126,66 @@ impl Plant {
         tc::tunnel_available_n(&self.d.thr[h], omega_pu, live && self.thr_ready[h])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{layout, Inputs, PlantParams, StateVec};
+    use super::*;
+    use crate::solver::{Rkm, Tolerances, System};
+
+    fn thrust_plant() -> Plant {
+        let params = Params { plant: PlantParams { thrust_control: true, ..PlantParams::default() }, ..Params::default() };
+        Plant::new(params).unwrap()
+    }
+
+    fn run_to(plant: &mut Plant, y: &mut StateVec, t: &mut f64, t_end: f64) {
+        let mut rkm = Rkm::<{ super::super::N_STATES }>::new(Tolerances::default());
+        while *t < t_end - 1e-9 {
+            let te = (*t + 0.1).min(t_end);
+            let inputs = plant.inputs;
+            plant.set_inputs(inputs, *t, y);
+            rkm.integrate(plant, t, y, te).expect("step");
+        }
+    }
+
+    #[test]
+    fn frequency_mode_reads_the_frequency_inputs_only() {
+        let mut plant = Plant::new(Params::default()).unwrap();
+        plant.inputs = Inputs { alpha_set: [0.4, -0.2], thrust_set: [1e5, 1e5], thr_thrust_set: [1e4, 1e4], ..Inputs::default() };
+        assert_eq!(plant.alpha_command(0, 0.3), 0.4);
+        assert_eq!(plant.alpha_command(1, 0.3), -0.2);
+        assert!(!plant.thr_requested(0));
+        assert_eq!(plant.thr_pitch_command(0, 1.0), 0.0);
+        assert_eq!(plant.thr_gamma_command(0), 0.0);
+    }
+
+    #[test]
+    fn a_tripped_converter_or_a_dead_bus_has_no_thrust_available() {
+        let mut plant = thrust_plant();
+        let r = plant.thrust_ratings();
+        plant.inputs.thrust_set = [0.5 * r.pod_ahead_n, 0.5 * r.pod_ahead_n];
+        let mut y = plant.initial_state().unwrap();
+        let mut t = 0.0;
+        run_to(&mut plant, &mut y, &mut t, 10.0);
+        let o = plant.outputs(t, &y);
+        // under way (v_A > 0) the limit is another speed than at rest: more than is delivered
+        assert!(o.prop[0].thrust_n > 0.4 * r.pod_ahead_n && o.prop[0].thrust_available_n > 1.5 * o.prop[0].thrust_n);
+        // converter 1 tripped: its set-point is 0 and it has nothing available; the other pod
+        // keeps its thrust and gets the whole spare power
+        plant.sw.conv_tripped[0] = true;
+        let o = plant.outputs(t, &y);
+        assert_eq!(o.prop[0].thrust_available_n, 0.0);
+        assert!(o.prop[1].thrust_available_n > 0.0);
+        let mut dy = [0.0; super::super::N_STATES];
+        plant.rhs(t, &y, &mut dy).unwrap();
+        assert!(dy[layout::ALPHA] < 0.0, "the tripped converter's frequency ramps down");
+        // a blackout: nothing available anywhere
+        plant.sw.conv_tripped[0] = false;
+        plant.inputs.n_online = 0;
+        let mut y0 = y;
+        plant.set_inputs(plant.inputs, t, &mut y0);
+        let o = plant.outputs(t, &y0);
+        assert!(o.blackout);
+        assert_eq!(o.prop[0].thrust_available_n + o.prop[1].thrust_available_n + o.thr[0].thrust_available_n, 0.0);
+    }
+}

@@ -163,3 +163,17 @@ fn illinois_finds_the_pitch_in_few_evaluations() {
     assert!(worst <= 16, "{worst} evaluations");
     eprintln!("Illinois: at most {worst} evaluations");
 }
+
+#[test]
+fn four_quadrant_propeller_is_inverted_the_same_way() {
+    let p = propeller::Params { four_quadrant: true, ..propeller::Params::default() };
+    let l = lim();
+    let r = pod_rating(&p, &l);
+    assert!(r.k_ahead > 0.0 && r.k_astern > 0.0 && r.rated_ahead < r.k_ahead);
+    for t in [0.3 * r.rated_ahead, r.rated_ahead, -0.6 * r.rated_astern] {
+        let w = pod_speed_ref(&p, &r, &l, t, 0.0);
+        let (got, m) = propeller::thrust_torque(&p, w, 0.0);
+        assert!((got - t).abs() < 1e-9 * t.abs(), "{t}: {got}");
+        assert!((m * w).abs() <= l.p_max * (1.0 + 1e-9) && m.abs() <= l.m_max * (1.0 + 1e-9));
+    }
+}
