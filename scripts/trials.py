@@ -57,6 +57,10 @@ OTHER_INPUTS = [
     ("genset[1].trip_cmd", np.bool_, False),
     ("genset[2].trip_cmd", np.bool_, False),
     ("grid.P_available", np.float64, 0.0),
+    ("propulsion[1].thrust_set", np.float64, 0.0),
+    ("propulsion[2].thrust_set", np.float64, 0.0),
+    ("bowThruster.thrust_set", np.float64, 0.0),
+    ("sternThruster.thrust_set", np.float64, 0.0),
 ]
 
 
