@@ -61,6 +61,10 @@ OTHER_INPUTS = [
     ("vessel.v", np.float64, 0.0),
     ("vessel.r", np.float64, 0.0),
     ("vessel.psi", np.float64, 0.0),
+    ("propulsion[1].thrust_set", np.float64, 0.0),
+    ("propulsion[2].thrust_set", np.float64, 0.0),
+    ("bowThruster.thrust_set", np.float64, 0.0),
+    ("sternThruster.thrust_set", np.float64, 0.0),
 ]
 
 

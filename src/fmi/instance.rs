@@ -118,6 +118,9 @@ pub struct Instance {
     /// log, so that a loss, a change of its reason and a return of the supply are logged once
     /// each. Part of the log, not of the FMU state.
     supply_logged: Option<grid::Fault>,
+    /// The thrust set-points last warned about as beyond their rating (`clamps.rs`). Part of
+    /// the log, not of the FMU state.
+    clamps_warned: super::clamps::Warned,
     /// The FMU states this instance handed out and the host has not freed, by the serial
     /// number of their handle (`registry`); freed with the instance.
     pub states: HashMap<u64, Core>,
@@ -131,6 +134,7 @@ impl Instance {
             resource_dir,
             core: Core::default(),
             supply_logged: None,
+            clamps_warned: Default::default(),
             states: HashMap::new(),
         }
     }
@@ -376,6 +380,7 @@ impl Instance {
             }
         };
         let supply_status = self.log_supply_change("fmi2DoStep");
+        let clamped = self.warn_clamps();
         let core = &mut self.core;
         let Some(plant) = core.plant.as_mut() else {
             return Err(Failure::error("no plant in state stepComplete (internal error)"));
@@ -408,7 +413,7 @@ impl Instance {
                         ),
                     );
                 }
-                Ok(supply_status)
+                Ok(if clamped { Status::Warning } else { supply_status })
             }
             Err(e) => {
                 let bound = if matches!(e, SolverError::TooManySteps { .. }) {
@@ -429,6 +434,21 @@ impl Instance {
                 )))
             }
         }
+    }
+
+    /// Thrust control: logs (status fmi2Warning) a thrust set-point beyond its rating, once
+    /// per new value (`clamps.rs`); true when it did.
+    fn warn_clamps(&mut self) -> bool {
+        let Some(plant) = self.core.plant.as_ref() else { return false };
+        if !self.core.data.params.plant.thrust_control {
+            return false;
+        }
+        let lines = super::clamps::warnings(&plant.thrust_ratings(), &self.core.data.inputs, &mut self.clamps_warned);
+        for l in &lines {
+            let m = format!("t = {} s: {l}", G(self.core.time));
+            self.logger.log(Status::Warning, LogCategory::for_status(Status::Warning), &m);
+        }
+        !lines.is_empty()
     }
 
     /// External grid: logs a loss, a change of the reason or a return of the supply when the

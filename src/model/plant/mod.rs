@@ -53,8 +53,10 @@ pub mod events;
 mod hydro;
 mod params;
 mod switchgear;
+mod thrust;
 pub use params::{GridParams, Params, PlantParams, ShipParams};
 pub use external::{FRAME_BODY, FRAME_NED, PSI_MAX_RAD, R_MAX_RAD_S, U_MAX_M_S};
+pub use thrust::{thrust_ratings_of, ThrustRatings};
 use derived::Derived;
 use switchgear::Switchgear;
 
@@ -158,6 +160,10 @@ impl Plant {
         derived::validate(&params)?;
         external::validate(&params)?;
         let d = derived::derive(&params)?;
+        if params.plant.thrust_control && d.mmg.as_ref().is_some_and(|m| m.ship.c.d_p > 0.0) {
+            let reason = "needs the pods' own propellers: not with the hull model's screw (mmg.D_P > 0)";
+            return Err(ModelError::BadParameter { name: "plant.thrust_control", value: 1.0, reason });
+        }
         Ok(Plant {
             params,
             inputs: Inputs::default(),
@@ -219,7 +225,7 @@ impl Plant {
     /// the start is released, 0 while it is not.
     fn thr_command(&self, h: usize) -> f64 {
         if self.sw.thr_permit[h] {
-            self.inputs.thr_gamma_set[h]
+            self.thr_gamma_command(h)
         } else {
             0.0
         }
