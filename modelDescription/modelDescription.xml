@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{068056e5-310f-8eaa-b288-ee3d5b7cc094}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{c5c3ae48-74c1-8d98-8114-e5db265df8fd}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1227,6 +1227,9 @@
     <ScalarVariable name="hull.estimate" valueReference="15003" description="Estimate the hull coefficients not set by the user from ship.L, B, draft, displacement, v0 when the FMU is initialized (Clarke et al. 1983, Soding 1982, cross-flow drag, Yoshimura &amp; Masumoto 2012, Lee et al. 1998; docs/mmg.md section 5); the values in use are the calculated parameters effective.*. Default false: the preset&apos;s hull as is" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="init.steady" valueReference="15020" description="Steady-state initialisation: a run that starts under way (vessel.u_start &gt; 0, a drive commanded) starts in the operating point of its parameters and initial inputs, solved by a Newton method at fmi2ExitInitializationMode (every solved derivative within 1e-9 per unit/s; the speed is solved, vessel.u_start is the first guess; docs/model.md section 16c); an operating point that does not exist is refused. false: the old start (drives at alpha_set, the generator sets carrying the hotel load only). At rest the start is the same either way" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
     <ScalarVariable name="mmg.x_G" valueReference="15100" description="Longitudinal position of G from midship x_G (m, + forward)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
@@ -1674,8 +1677,8 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
-      <Unknown index="466"/>
       <Unknown index="467"/>
+      <Unknown index="468"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>
@@ -1839,7 +1842,6 @@
       <Unknown index="175"/>
       <Unknown index="178"/>
       <Unknown index="358"/>
-      <Unknown index="428"/>
       <Unknown index="429"/>
       <Unknown index="430"/>
       <Unknown index="431"/>
@@ -1879,6 +1881,7 @@
       <Unknown index="465"/>
       <Unknown index="466"/>
       <Unknown index="467"/>
+      <Unknown index="468"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

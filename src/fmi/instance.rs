@@ -216,11 +216,12 @@ impl Instance {
         for line in super::estimate_log::lines(&self.core.data) {
             self.log_event(&line);
         }
-        let mut y = plant
-            .initial_state()
+        // the initial state (with init.steady the operating point, `model/plant/steady.rs`)
+        // and the discrete state at the start (breakers, start interlocks, the first samples)
+        let (y, steady) = plant
+            .initialize(self.core.time)
             .map_err(|e| Failure::error(format!("the model has no initial state for its parameters: {e}")))?;
-        // the discrete state at the start (breakers, start interlocks, the first samples)
-        plant.set_inputs(self.core.data.inputs, self.core.time, &mut y);
+        self.log_steady(&steady);
         let events = plant.take_events();
         self.log_model_events(&events);
         self.core.data.outputs = plant.outputs(self.core.time, &y);
@@ -238,6 +239,20 @@ impl Instance {
         self.supply_logged = false;
         self.log_supply_change();
         Ok(Status::Ok)
+    }
+
+    /// Logs what the steady-state initialisation did: its Newton's figures (category
+    /// `logEvents`), or why it kept the old start (a warning).
+    fn log_steady(&self, steady: &crate::model::Steady) {
+        use crate::model::Steady;
+        match steady {
+            Steady::Off => {}
+            Steady::Kept(why) => self.logger.log(Status::Warning, LogCategory::for_status(Status::Warning), why),
+            Steady::Solved { report: r, rounds } => self.log_event(&format!(
+                "init.steady: operating point solved in {} Newton iteration(s) ({rounds} solve(s), {} right-hand sides), largest derivative {:.3e} -> {:.3e} /s",
+                r.iterations, r.n_rhs, r.residual_start, r.residual
+            )),
+        }
     }
 
     /// `fmi2Terminate`.

@@ -39,6 +39,6 @@ pub mod zigzag;
 pub mod vessel;
 
 pub use io::{Inputs, Outputs, MAX_SETS, N_PROP, N_THR};
-pub use plant::{layout, GridParams, Params, Plant, PlantParams, ShipParams, StateVec, N_DISCRETE, N_STATES};
+pub use plant::{layout, GridParams, Params, Plant, PlantParams, Steady, ShipParams, StateVec, N_DISCRETE, N_STATES};
 
 pub use error::ModelError;

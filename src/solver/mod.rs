@@ -10,6 +10,7 @@ pub mod control;
 pub mod fdjac;
 pub mod fdpattern;
 pub mod merson;
+pub mod newton;
 pub mod rkm;
 mod ros_stages;
 mod scan;

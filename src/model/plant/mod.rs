@@ -50,7 +50,9 @@ mod handoff;
 pub mod events;
 mod hydro;
 mod params;
+mod steady;
 mod switchgear;
+pub use steady::Steady;
 pub use params::{GridParams, Params, PlantParams, ShipParams};
 use derived::Derived;
 use switchgear::Switchgear;
@@ -547,3 +549,5 @@ impl Plant {
 mod tests;
 #[cfg(test)]
 mod peak_tests;
+#[cfg(test)]
+mod steady_tests;

@@ -136,6 +136,10 @@ pub struct Params {
     /// 0 = Yoshimura & Masumoto (2012), 1 = Lee et al. (1998), 2 = Lee et al. with Yoshimura &
     /// Masumoto's N′_vvr, N′_rrr. Default 2 (decided on the S-175, docs/mmg.md §5a).
     pub hull_estimate_nonlinear: i32,
+    /// Start a run under way in its steady operating point (`steady.rs`, docs/model.md §16c).
+    /// Default true; false keeps the start of the drives at their set-points on the sets
+    /// carrying the hotel load only.
+    pub init_steady: bool,
 }
 
 impl Default for Params {
@@ -170,6 +174,7 @@ impl Default for Params {
             u_start: 0.0,
             hull_estimate: false,
             hull_estimate_nonlinear: 2,
+            init_steady: true,
         }
     }
 }

@@ -1,0 +1,225 @@
+//! A damped Newton method for an equilibrium `f(t, y) = 0` of a [`System`] on a chosen subset of
+//! its components (the steady-state initialisation, docs/model.md §16c).
+//!
+//! The unknowns are the components `j` with `unknown[j]`; the equations are the same
+//! components of the right-hand side (a state that is held keeps its value and its derivative
+//! is not asked to vanish: a trajectory coordinate of a moving ship, an absent unit). The
+//! Jacobian is the solver's own forward difference ([`fdjac`](super::fdjac), N right-hand
+//! sides), reduced to the unknowns and factorised by nalgebra's dense LU with partial
+//! pivoting. Each Newton step is damped by halving (Armijo's test on the Euclidean norm of the
+//! unknowns' residual, at most [`MAX_HALVINGS`] times); the iteration stops when the largest
+//! residual `max_j |f_j|` is at most `tol`.
+
+#![allow(clippy::needless_range_loop)] // component indices, as the formulas write them
+
+use super::System;
+
+/// Most halvings of one Newton step before the iteration is given up.
+pub const MAX_HALVINGS: usize = 30;
+
+/// The settings of one solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Convergence: the largest residual `|f_j|` of the unknowns (units of `dy/dt`).
+    pub tol: f64,
+    /// Most Newton iterations (Jacobians).
+    pub max_iter: usize,
+}
+
+/// What a converged solve did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Report {
+    /// Newton iterations (Jacobians formed and factorised).
+    pub iterations: usize,
+    /// The largest residual `max_j |f_j|` of the unknowns at the start and at the solution.
+    pub residual_start: f64,
+    pub residual: f64,
+    /// The unknown with the largest residual at the start.
+    pub worst_start: usize,
+    /// Right-hand-side evaluations.
+    pub n_rhs: u64,
+}
+
+/// Why a solve failed; `at` is the iterate where it stopped (the caller may diagnose it).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Failure {
+    /// The right-hand side returned an error.
+    Rhs(String),
+    /// The reduced Jacobian is singular at iteration `iteration`.
+    Singular { iteration: usize },
+    /// No damped step decreased the residual (a local minimum of |f| that is not a root:
+    /// no equilibrium near the start).
+    NoDecrease { iteration: usize, residual: f64, worst: usize },
+    /// Not converged in `max_iter` iterations.
+    NotConverged { residual: f64, worst: usize },
+    /// A residual is not a number.
+    NotFinite { component: usize },
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Failure::Rhs(m) => write!(f, "the right-hand side failed: {m}"),
+            Failure::Singular { iteration } => write!(f, "singular Jacobian at Newton iteration {iteration}"),
+            Failure::NoDecrease { iteration, residual, worst } => write!(
+                f,
+                "no damped Newton step decreases the residual at iteration {iteration} (largest residual {residual:.3e} in state {worst}): no equilibrium near the start"
+            ),
+            Failure::NotConverged { residual, worst } => {
+                write!(f, "not converged (largest residual {residual:.3e} in state {worst})")
+            }
+            Failure::NotFinite { component } => write!(f, "the residual of state {component} is not a number"),
+        }
+    }
+}
+
+/// The largest residual of the unknowns and where it is; `Err` for a NaN.
+fn max_residual<const N: usize>(f: &[f64; N], unknown: &[bool; N]) -> Result<(f64, usize), Failure> {
+    let mut worst = (0.0, 0);
+    for j in (0..N).filter(|&j| unknown[j]) {
+        if !f[j].is_finite() {
+            return Err(Failure::NotFinite { component: j });
+        }
+        if f[j].abs() > worst.0 {
+            worst = (f[j].abs(), j);
+        }
+    }
+    Ok(worst)
+}
+
+/// Euclidean norm of the unknowns' residual.
+fn norm<const N: usize>(f: &[f64; N], unknown: &[bool; N]) -> f64 {
+    (0..N).filter(|&j| unknown[j]).map(|j| f[j] * f[j]).sum::<f64>().sqrt()
+}
+
+/// Solves `f_j(t, y) = 0` for the components `j` with `unknown[j]`, starting from `y` (the
+/// others are held). On success `y` is the solution; on failure `y` is the last iterate.
+/// A start that already satisfies `tol` is returned unchanged, bit for bit (0 iterations).
+pub fn solve<S: System<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &mut [f64; N],
+    unknown: &[bool; N],
+    s: &Settings,
+) -> Result<Report, Failure> {
+    let idx: Vec<usize> = (0..N).filter(|&j| unknown[j]).collect();
+    let m = idx.len();
+    let mut f = [0.0; N];
+    let mut rep = Report::default();
+    let rhs = |y: &[f64; N], f: &mut [f64; N], n: &mut u64| {
+        *n += 1;
+        sys.rhs(t, y, f).map_err(Failure::Rhs)
+    };
+    rhs(y, &mut f, &mut rep.n_rhs)?;
+    let (r0, w0) = max_residual(&f, unknown)?;
+    (rep.residual_start, rep.worst_start, rep.residual) = (r0, w0, r0);
+    let mut jac = Box::new([[0.0; N]; N]);
+    let mut trial = [0.0; N];
+    let mut ft = [0.0; N];
+    while rep.residual > s.tol {
+        if rep.iterations == s.max_iter {
+            let (residual, worst) = max_residual(&f, unknown)?;
+            return Err(Failure::NotConverged { residual, worst });
+        }
+        rep.iterations += 1;
+        super::fdjac::columns_fd(sys, t, y, &f, &mut jac, &mut rep.n_rhs).map_err(Failure::Rhs)?;
+        let a = nalgebra::DMatrix::from_fn(m, m, |r, c| jac[idx[r]][idx[c]]);
+        let b = nalgebra::DVector::from_fn(m, |r, _| -f[idx[r]]);
+        let dy = a.lu().solve(&b).ok_or(Failure::Singular { iteration: rep.iterations })?;
+        let n0 = norm(&f, unknown);
+        let mut lambda = 1.0;
+        let mut halvings = 0;
+        loop {
+            trial.copy_from_slice(y);
+            for (r, &j) in idx.iter().enumerate() {
+                trial[j] = y[j] + lambda * dy[r];
+            }
+            rhs(&trial, &mut ft, &mut rep.n_rhs)?;
+            let n1 = norm(&ft, unknown);
+            if n1.is_finite() && n1 <= (1.0 - 1e-4 * lambda) * n0 {
+                break;
+            }
+            halvings += 1;
+            if halvings > MAX_HALVINGS {
+                let (residual, worst) = max_residual(&f, unknown)?;
+                return Err(Failure::NoDecrease { iteration: rep.iterations, residual, worst });
+            }
+            lambda *= 0.5;
+        }
+        y.copy_from_slice(&trial);
+        f = ft;
+        rep.residual = max_residual(&f, unknown)?.0;
+    }
+    Ok(rep)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// x' = 1 − x² y, y' = x − y³ − c, z' = 1 (z held): a root depends on c.
+    struct Two {
+        c: f64,
+    }
+
+    impl System<3> for Two {
+        fn rhs(&self, _t: f64, y: &[f64; 3], d: &mut [f64; 3]) -> Result<(), String> {
+            d[0] = 1.0 - y[0] * y[0] * y[1];
+            d[1] = y[0] - y[1].powi(3) - self.c;
+            d[2] = 1.0;
+            Ok(())
+        }
+    }
+
+    const S: Settings = Settings { tol: 1e-12, max_iter: 30 };
+    const MASK: [bool; 3] = [true, true, false];
+
+    #[test]
+    fn finds_the_root_and_holds_the_masked_state() {
+        let sys = Two { c: 0.0 };
+        let mut y = [3.0, 0.2, 7.5];
+        let r = solve(&sys, 0.0, &mut y, &MASK, &S).expect("converges");
+        let mut d = [0.0; 3];
+        sys.rhs(0.0, &y, &mut d).unwrap();
+        assert!(d[0].abs() <= 1e-12 && d[1].abs() <= 1e-12, "{d:?}");
+        // the root of c = 0 is x = y = 1
+        assert!((y[0] - 1.0).abs() < 1e-10 && (y[1] - 1.0).abs() < 1e-10, "{y:?}");
+        assert_eq!(y[2], 7.5, "the held state keeps its value");
+        assert!(r.iterations >= 2 && r.residual <= 1e-12 && r.residual_start > 1.0, "{r:?}");
+    }
+
+    #[test]
+    fn a_start_at_the_root_is_kept_bit_for_bit() {
+        let sys = Two { c: 0.0 };
+        let mut y = [1.0, 1.0, 0.0];
+        let r = solve(&sys, 0.0, &mut y, &MASK, &S).expect("converges");
+        assert_eq!((r.iterations, y), (0, [1.0, 1.0, 0.0]));
+    }
+
+    #[test]
+    fn no_root_is_a_failure_not_a_panic() {
+        // x' = 1 + x², y' = −y: x has no root
+        struct NoRoot;
+        impl System<2> for NoRoot {
+            fn rhs(&self, _t: f64, y: &[f64; 2], d: &mut [f64; 2]) -> Result<(), String> {
+                d[0] = 1.0 + y[0] * y[0];
+                d[1] = -y[1];
+                Ok(())
+            }
+        }
+        let mut y = [0.5, 1.0];
+        let e = solve(&NoRoot, 0.0, &mut y, &[true, true], &S).expect_err("no root");
+        assert!(matches!(e, Failure::NoDecrease { worst: 0, .. } | Failure::NotConverged { worst: 0, .. }), "{e}");
+        // a singular Jacobian: x' = y², y' = y² at y = 0, x free
+        struct Flat;
+        impl System<2> for Flat {
+            fn rhs(&self, _t: f64, y: &[f64; 2], d: &mut [f64; 2]) -> Result<(), String> {
+                d[0] = 1.0 + y[1] * y[1];
+                d[1] = 1.0 + y[1] * y[1];
+                Ok(())
+            }
+        }
+        let e = solve(&Flat, 0.0, &mut [0.0, 0.0], &[true, true], &S).expect_err("singular");
+        assert!(matches!(e, Failure::Singular { iteration: 1 }), "{e}");
+    }
+}
