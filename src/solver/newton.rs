@@ -8,7 +8,9 @@
 //! sides), reduced to the unknowns and factorised by nalgebra's dense LU with partial
 //! pivoting. Each Newton step is damped by halving (Armijo's test on the Euclidean norm of the
 //! unknowns' residual, at most [`MAX_HALVINGS`] times); the iteration stops when the largest
-//! residual `max_j |f_j|` is at most `tol`.
+//! residual `max_j |f_j|` is at most `tol`. Where the Newton method finds no direction from the
+//! start (a limiter saturated there zeroes a row of the Jacobian), pseudo-transient
+//! continuation ([`continuation`]) takes over from the same start.
 
 #![allow(clippy::needless_range_loop)] // component indices, as the formulas write them
 
@@ -38,6 +40,8 @@ pub struct Report {
     pub worst_start: usize,
     /// Right-hand-side evaluations.
     pub n_rhs: u64,
+    /// The damped Newton method failed from the start and [`continuation`] found the root.
+    pub continuation: bool,
 }
 
 /// Why a solve failed; `at` is the iterate where it stopped (the caller may diagnose it).
@@ -93,9 +97,86 @@ fn norm<const N: usize>(f: &[f64; N], unknown: &[bool; N]) -> f64 {
 }
 
 /// Solves `f_j(t, y) = 0` for the components `j` with `unknown[j]`, starting from `y` (the
-/// others are held). On success `y` is the solution; on failure `y` is the last iterate.
-/// A start that already satisfies `tol` is returned unchanged, bit for bit (0 iterations).
+/// others are held): the damped Newton method ([`newton`]); where it fails from this start
+/// (a limiter saturated at the start leaves a row of the Jacobian zero: no useful direction),
+/// pseudo-transient continuation from the same start ([`continuation`]). On success `y` is
+/// the solution; on failure `y` is the last iterate of the continuation and the error is the
+/// Newton's. A start that already satisfies `tol` is returned unchanged, bit for bit.
 pub fn solve<S: System<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &mut [f64; N],
+    unknown: &[bool; N],
+    s: &Settings,
+) -> Result<Report, Failure> {
+    let y0 = *y;
+    match newton(sys, t, y, unknown, s) {
+        Ok(r) => Ok(r),
+        Err(Failure::Rhs(m)) => Err(Failure::Rhs(m)),
+        Err(e) => {
+            *y = y0;
+            let r = continuation(sys, t, y, unknown, s).map_err(|_| e)?;
+            Ok(Report { continuation: true, ..r })
+        }
+    }
+}
+
+/// First pseudo-time step of [`continuation`] (in the time unit of `f`).
+pub const PTC_DT0: f64 = 1e-2;
+/// Most steps of [`continuation`].
+pub const PTC_MAX_STEPS: usize = 400;
+
+/// Pseudo-transient continuation (Kelley and Keyes, "Convergence analysis of pseudo-transient
+/// continuation", SIAM J. Numer. Anal. 35 (1998) 508–523): Newton steps on
+/// `(y − y_k)/δ_k = f(y)`, `(I/δ_k − J) Δ = f(y_k)` with the forward-difference Jacobian, the
+/// pseudo-time step grown by the residual's decrease (switched evolution relaxation,
+/// `δ_{k+1} = δ_k ‖f_k‖/‖f_{k+1}‖`, at most ×10 per step), so that far from the root it
+/// follows the system's own stable dynamics and near it becomes the Newton method. Stops at
+/// `tol` as [`newton`]; its steps count as iterations.
+pub fn continuation<S: System<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &mut [f64; N],
+    unknown: &[bool; N],
+    s: &Settings,
+) -> Result<Report, Failure> {
+    let idx: Vec<usize> = (0..N).filter(|&j| unknown[j]).collect();
+    let m = idx.len();
+    let mut f = [0.0; N];
+    let mut rep = Report::default();
+    rep.n_rhs += 1;
+    sys.rhs(t, y, &mut f).map_err(Failure::Rhs)?;
+    let (r0, w0) = max_residual(&f, unknown)?;
+    (rep.residual_start, rep.worst_start, rep.residual) = (r0, w0, r0);
+    let mut jac = Box::new([[0.0; N]; N]);
+    let mut dt = PTC_DT0;
+    let mut n_old = norm(&f, unknown);
+    while rep.residual > s.tol {
+        if rep.iterations == PTC_MAX_STEPS {
+            let (residual, worst) = max_residual(&f, unknown)?;
+            return Err(Failure::NotConverged { residual, worst });
+        }
+        rep.iterations += 1;
+        super::fdjac::columns_fd(sys, t, y, &f, &mut jac, &mut rep.n_rhs).map_err(Failure::Rhs)?;
+        let a = nalgebra::DMatrix::from_fn(m, m, |r, c| if r == c { 1.0 / dt } else { 0.0 } - jac[idx[r]][idx[c]]);
+        let b = nalgebra::DVector::from_fn(m, |r, _| f[idx[r]]);
+        let dy = a.lu().solve(&b).ok_or(Failure::Singular { iteration: rep.iterations })?;
+        for (r, &j) in idx.iter().enumerate() {
+            y[j] += dy[r];
+        }
+        rep.n_rhs += 1;
+        sys.rhs(t, y, &mut f).map_err(Failure::Rhs)?;
+        rep.residual = max_residual(&f, unknown)?.0;
+        let n_new = norm(&f, unknown);
+        dt *= (n_old / n_new).min(10.0);
+        dt = dt.clamp(PTC_DT0 * 1e-3, 1e15);
+        n_old = n_new;
+    }
+    Ok(rep)
+}
+
+/// The damped Newton method of [`solve`]: halving steps (Armijo's test on the Euclidean norm).
+pub fn newton<S: System<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &mut [f64; N],
@@ -194,6 +275,25 @@ mod tests {
         let mut y = [1.0, 1.0, 0.0];
         let r = solve(&sys, 0.0, &mut y, &MASK, &S).expect("converges");
         assert_eq!((r.iterations, y), (0, [1.0, 1.0, 0.0]));
+    }
+
+    #[test]
+    fn a_saturated_start_is_solved_by_the_continuation() {
+        // x' = clamp(2 − x, ±0.1), y' = x − y from x = 10: the saturated limiter gives the
+        // Jacobian a zero row (Newton: singular); the continuation reaches x = y = 2
+        struct Limited;
+        impl System<2> for Limited {
+            fn rhs(&self, _t: f64, y: &[f64; 2], d: &mut [f64; 2]) -> Result<(), String> {
+                d[0] = (2.0 - y[0]).clamp(-0.1, 0.1);
+                d[1] = y[0] - y[1];
+                Ok(())
+            }
+        }
+        let mut y = [10.0, 0.0];
+        assert!(matches!(newton(&Limited, 0.0, &mut y.clone(), &[true, true], &S), Err(Failure::Singular { .. })));
+        let r = solve(&Limited, 0.0, &mut y, &[true, true], &S).expect("continuation");
+        assert!(r.continuation && r.residual <= 1e-12, "{r:?}");
+        assert!((y[0] - 2.0).abs() < 1e-10 && (y[1] - 2.0).abs() < 1e-10, "{y:?}");
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! Steady-state initialisation (docs/model.md §16c): the operating point that the parameters,
 //! the initial inputs and the initial speed define, solved by the damped Newton method of
-//! [`crate::solver::newton`] on the plant's own right-hand side, so that a run that starts
-//! under way starts in equilibrium.
+//! [`crate::solver::newton`] on the plant's own right-hand side (with its pseudo-transient
+//! continuation where a limiter saturated at the first guess leaves the Newton no direction),
+//! so that a run that starts under way starts in equilibrium.
 //!
 //! * **When.** `init.steady` (default true) and the ship starts under way (`vessel.u_start` > 0)
 //!   with a propulsion drive commanded (some `alpha_set` ≠ 0). At rest the start is the old one
@@ -151,6 +152,7 @@ impl Plant {
             tie(&ties, y);
             let next = self.steady_probe(t, y);
             if next.sw == probe.sw && next.thr_ready == probe.thr_ready {
+                next.within_limits(y)?;
                 self.thr_ready = next.thr_ready;
                 return Ok(Steady::Solved { report, rounds: round });
             }
@@ -160,6 +162,39 @@ impl Plant {
             component: "plant",
             reason: format!("init.steady: the discrete state (interlocks, PMS, relays) does not settle in {MAX_ROUNDS} solves"),
         })
+    }
+
+    /// Refuses a root outside the states' limits: the governor clips the rack's rate at
+    /// `ξ_max` and the exciter the field at its ceiling, so a root beyond them satisfies the
+    /// equations but is no operating point (the load is beyond the plant).
+    fn within_limits(&self, y: &StateVec) -> Result<(), ModelError> {
+        let g = &self.params.genset;
+        let gs = genset::State::from_slice(&y[layout::GEN..layout::GEN + genset::N]).unwrap_or_default();
+        let out = self.outputs(0.0, y);
+        let bad = if self.params.grid.external {
+            None
+        } else if gs.xi > g.xi_max + 1e-9 {
+            Some(format!("the engines' rack {:.4} is above xi_max = {}", gs.xi, g.xi_max))
+        } else if gs.xi < 0.0 {
+            Some(format!("the engines' rack {:.4} is below 0 (reverse power)", gs.xi))
+        } else if gs.e_fd > g.e_fd_max + 1e-9 || gs.e_fd < g.e_fd_min - 1e-9 {
+            Some(format!("the field voltage E_fd = {:.4} pu is outside the ceiling [{}, {}]", gs.e_fd, g.e_fd_min, g.e_fd_max))
+        } else {
+            None
+        };
+        match bad {
+            None => Ok(()),
+            Some(why) => Err(ModelError::NoSteadyState {
+                component: "plant",
+                reason: format!(
+                    "init.steady: no operating point for these parameters, inputs and vessel.u_start: the load is beyond the plant: {why} ({:.0} kW on {} set(s) of {:.0} kW rated, bus {:.2} Hz); init.steady = false starts without it",
+                    out.load_p_w / 1e3,
+                    out.pms.n_online,
+                    self.d.p_set_w / 1e3,
+                    out.bus_f_hz
+                ),
+            }),
+        }
     }
 
     /// The refusal of a failed solve: the Newton's reason and the plant at its last iterate.

@@ -94,10 +94,10 @@ fn a_start_at_rest_is_the_old_one_bit_for_bit() {
 
 #[test]
 fn an_operating_point_beyond_the_plant_is_refused_with_the_reason() {
-    // three times the hotel load on KVLCC2's two sets under way: more than the engines give
+    // 100 x the hotel load and the propulsion on KVLCC2's two sets (2 x 74.6 MW): 150 MW asked
     let mut plant = Plant::new(kvlcc2()).unwrap();
     plant.inputs.alpha_set = [1.0; N_PROP];
-    plant.inputs.hotel_scale = 40.0;
+    plant.inputs.hotel_scale = 100.0;
     let e = plant.initialize(0.0).expect_err("refused").to_string();
     assert!(e.contains("no steady state") && e.contains("init.steady") && e.contains("beyond the plant"), "{e}");
 }
@@ -119,3 +119,20 @@ fn the_trajectory_and_an_absent_thruster_are_not_solved() {
     }
 }
 
+
+#[test]
+fn kvlcc2_with_one_drive_off_starts_at_its_power_limit() {
+    // the tandem shaft on one motor held at its power limit: the limiter is saturated at the
+    // first guess (both drives' load on one), the continuation finds the point
+    let mut plant = Plant::new(kvlcc2()).unwrap();
+    plant.inputs.alpha_set = [1.0, 0.0];
+    let (y, s) = plant.initialize(0.0).unwrap();
+    let Steady::Solved { report, .. } = s else { panic!("{s:?}") };
+    assert!(report.continuation, "{report:?}");
+    let (d, i) = largest_solved_derivative(&plant, &y);
+    assert!(d <= steady::TOL, "state {i}: dy/dt = {d:e}");
+    let o = plant.outputs(0.0, &y);
+    let p_pu = o.prop[0].m_pu * o.prop[0].omega_pu;
+    assert!((p_pu - 1.05).abs() < 1e-3, "shaft power {p_pu} of rated (P_lim (1 + band) = 1.05)");
+    assert_eq!(y[layout::OMEGA_M], y[layout::OMEGA_M + 1], "one shaft");
+}
