@@ -7,8 +7,9 @@ KTR025.ssd (the same ship with a bow thruster of power share K_TR = 0.25, KTR025
 KVLCC2.ssd (the KVLCC2 tanker: KVLCC2.ssv sets vessel.preset = 1 and nothing else). Both masters
 run each configuration for 20 s in steps of 0.5 s and print the end state: the example vessel
 with the pods at alpha = 0.3 and the bow thruster started at full pitch (gamma = 1, P/D = 1);
-KVLCC2 from its 15.5 kn approach at full telegraph (both circuits alpha = 1) with the rudder put to 35 deg
-starboard.
+KVLCC2 at full telegraph (both circuits alpha = 1) with the rudder at 35 deg starboard from t = 0: it
+starts in that steady turn (init.steady solves the operating point of the initial inputs: about
+2.9 m/s, down from the 15.5 kn of its straight run).
 
 libcosim opens the .ssp (SystemStructure.ssd) or any .ssd of the unpacked package; Ecos 0.7
 opens only SystemStructure.ssd and applies a parameter set only when init() names it, so for

@@ -35,11 +35,14 @@ JSON_KEYS = ("advance_L", "transfer_L", "tactical_diameter_L", "turning_diameter
              "overshoot2_deg", "head_reach_L", "lateral_deviation_L", "stop_time_s")
 MANEUVERS = ("paper", "turning", "zigzag", "crash-stop", "thruster-turn", "sway")
 VESSELS = {"example": 0, "kvlcc2": 1}
-# Runs of a vessel when --approach / --duration are not given (s): KVLCC2 starts at its 15.5 kn
-# approach speed (vessel.u_start), so a short straight run suffices; its turn and zig-zag are slow
+# Runs of a vessel when --approach / --duration are not given (s): the turning circle, the zig-zag
+# and the crash stop start at their approach speed in the telegraph's steady operating point
+# (vessel.u_start with init.steady, no run-up), so a short straight run suffices (60 s, both
+# vessels; before the steady start the example vessel ran up from rest for 250 s); KVLCC2's turn and zig-zag are slow
 # (L/V = 40 s): the turning run reaches >= 720 deg of heading change (the steady turn's circle is
 # fitted over its last 40 %), the zig-zag run its second overshoot.
 VESSEL_RUNS = {"kvlcc2": {"approach": 60.0, "turning": 3000.0, "zigzag": 1200.0}}
+APPROACH_S = 60.0
 
 
 def parser() -> argparse.ArgumentParser:
@@ -61,8 +64,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--ktr", type=float, default=None, help="plant.K_TR, bow thruster share (default: the FMU's)")
     ap.add_argument("--n-online", type=int, choices=(1, 2), default=2, help="generator sets on the bus (default 2)")
     ap.add_argument("--approach", type=float, default=None,
-                    help="straight approach before maneuver.start (s; turning, zigzag and crash-stop; default 250, "
-                         "kvlcc2 60: it starts at 15.5 kn, vessel.u_start)")
+                    help="straight approach before maneuver.start (s; turning, zigzag and crash-stop; default 60: "
+                         "they start at their approach speed, vessel.u_start with init.steady)")
     ap.add_argument("--duration", type=float, default=None,
                     help="run after maneuver.start (s; default turning 600, zigzag 300, thruster-turn 600, sway 300; "
                          "kvlcc2: turning 3000, zigzag 1200)")
@@ -127,9 +130,9 @@ def particulars(fmu: str, starts: dict) -> tuple[float, float, float, bool]:
 
 def vessel_defaults(args) -> tuple[float, float | None]:
     """--approach and --duration (s) when not given: the vessel's (VESSEL_RUNS), else the
-    example vessel's (approach 250 s, the maneuver's own duration)."""
+    example vessel's (approach APPROACH_S, the maneuver's own duration)."""
     runs = VESSEL_RUNS.get(args.vessel, {})
-    approach = args.approach if args.approach is not None else runs.get("approach", 250.0)
+    approach = args.approach if args.approach is not None else runs.get("approach", APPROACH_S)
     duration = args.duration if args.duration is not None else runs.get(args.maneuver)
     return approach, duration
 
@@ -202,6 +205,7 @@ def report(trial, res, md, length, v0, fmu_ind, trk_ind, args) -> list[str]:
     last = res[-1]
     lines = [f"{trial.title}: L = {length:.1f} m, v0 = {v0:.2f} m/s, start at t = {trial.t_start:.1f} s, "
              f"end t = {trial.stop:.1f} s (communication step {args.interval:g} s)",
+             start_line(trial, res),
              "indicators (FMU, located inside the integrator step | from the sampled track):"]
     units = {"_L": "L", "_deg": "deg", "_s": "s"}
     for k in JSON_KEYS:
@@ -231,6 +235,15 @@ def report(trial, res, md, length, v0, fmu_ind, trk_ind, args) -> list[str]:
         lines += kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)
     lines += scenarios.electrical_report(res, md, trial.starts, trial.title)
     return lines
+
+
+def start_line(trial, res) -> str:
+    """How the run started: under way in its steady operating point, or from rest."""
+    u0 = float(res["ship.u"][0])
+    if "vessel.u_start" in trial.starts and u0 > 0:
+        return (f"start: under way at {u0:.3f} m/s ({u0 / 0.514444:.2f} kn) in the steady operating point of the "
+                f"telegraph (init.steady: no run-up), straight approach {trial.t_start:.0f} s")
+    return "start: from rest (drives stopped)"
 
 
 def crash_lines(res, md, trial) -> list[str]:

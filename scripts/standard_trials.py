@@ -3,10 +3,13 @@ MSC.137(76) criteria (docs/model.md §16a).
 
 Plain numpy; used by scripts/run_trial.py and the pytest suite. Conventions as scripts/trials.py:
 earth frame x north, y east (m); heading psi (rad, unwrapped, + = bow to starboard); t in seconds.
-Every trial starts with an approach on a straight course (the drives ramped to the telegraph
-`alpha`), then `maneuver.start` turns true at `t_start` and the FMU measures its indicators from
-there (outputs maneuver.*); the functions here measure the same from the sampled track, so that a
-test can compare both.
+Every trial under way (turning, zig-zag, crash stop) starts at its approach speed in the steady
+operating point of its telegraph `alpha` (vessel.u_start > 0 with init.steady, docs/model.md §16c:
+no run-up; the speed is the one the telegraph holds, vessel.u_start only the solve's first guess),
+runs a straight approach, then `maneuver.start` turns true at `t_start` and the FMU measures its
+indicators from there (outputs maneuver.*); the functions here measure the same from the sampled
+track, so that a test can compare both. The paper's maneuver, the thruster turn and the sway start
+from rest, as they are defined.
 """
 from __future__ import annotations
 
@@ -30,6 +33,8 @@ import trials
 SWAY_ALPHA = 0.083
 
 MANEUVERS = ("paper", "turning", "zigzag", "crash-stop", "thruster-turn", "sway")
+# The trials that start under way at their approach speed (the others start from rest).
+UNDER_WAY = ("turning", "zigzag", "crash-stop")
 
 # What the turning circle and the zig-zag put over, and how the reports name it.
 STEER = {"pods": "pod azimuth", "rudder": "rudder"}
@@ -61,8 +66,8 @@ def _inputs(alpha: float, n_online: int, extra: dict | None = None) -> dict:
 
 
 def build(maneuver: str, *, length: float, v0: float, pd_max: float = 1.0, angle_deg: float | None = None,
-          side: str = "starboard", alpha: float | None = None, approach_s: float = 250.0, duration_s: float | None = None,
-          k_tr: float | None = None, n_online: int = 2, steer: str = "pods") -> Trial:
+          side: str = "starboard", alpha: float | None = None, approach_s: float = 60.0, duration_s: float | None = None,
+          k_tr: float | None = None, n_online: int = 2, steer: str = "pods", under_way: bool = True) -> Trial:
     """The input table and start values of `maneuver` (one of MANEUVERS) for a ship of length
     `length` (m) and service speed `v0` (m/s). `angle_deg`: pod azimuth of the turning circle
     (default 35) or the zig-zag's angle (default 10: the 10/10 test; 20 gives 20/20); `side` of the
@@ -71,7 +76,9 @@ def build(maneuver: str, *, length: float, v0: float, pd_max: float = 1.0, angle
     maneuver); `k_tr`: plant.K_TR (None: the FMU's default); `n_online`: generator sets on the bus;
     `steer`: what the turning circle and the zig-zag put over, "pods" (their azimuth) or "rudder"
     (rudder.angle_set: a vessel with the MMG hull's own rudder, e.g. KVLCC2; the FMU's zig-zag
-    then commands the rudder itself, output maneuver.zigzag_by_rudder)."""
+    then commands the rudder itself, output maneuver.zigzag_by_rudder); `under_way`: the turning circle,
+    zig-zag and crash stop start at their approach speed (vessel.u_start, the steady start; False: from
+    rest, the approach then a run-up)."""
     if maneuver not in MANEUVERS:
         raise ValueError(f"unknown maneuver {maneuver!r}; one of {', '.join(MANEUVERS)}")
     if side not in ("starboard", "port"):
@@ -83,6 +90,9 @@ def build(maneuver: str, *, length: float, v0: float, pd_max: float = 1.0, angle
     tb = length / v0
     if alpha is None:
         alpha = SWAY_ALPHA if maneuver == "sway" else 1.0
+    if maneuver in UNDER_WAY and under_way:
+        # the steady start's first guess: the speed scales with the telegraph (the solve finds it)
+        starts["vessel.u_start"] = v0 * max(abs(alpha), 0.1)
     if maneuver == "paper":
         # the paper's maneuver (docs/model.md §16a): alpha 0.3 from rest, bow thruster at T = 15
         tab = trials.paper_maneuver_table(length, v0, pd_max)

@@ -241,13 +241,13 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// Logs what the steady-state initialisation did: its Newton's figures (category
-    /// `logEvents`), or why it kept the old start (a warning).
+    /// Logs what the steady-state initialisation did (category `logEvents`): its Newton's
+    /// figures, or why it kept the old start (a coasting start is the user's choice, not a fault).
     fn log_steady(&self, steady: &crate::model::Steady) {
         use crate::model::Steady;
         match steady {
             Steady::Off => {}
-            Steady::Kept(why) => self.logger.log(Status::Warning, LogCategory::for_status(Status::Warning), why),
+            Steady::Kept(why) => self.log_event(why),
             Steady::Solved { report: r, rounds } => self.log_event(&format!(
                 "init.steady: operating point solved in {} Newton iteration(s) ({rounds} solve(s), {} right-hand sides), largest derivative {:.3e} -> {:.3e} /s",
                 r.iterations, r.n_rhs, r.residual_start, r.residual

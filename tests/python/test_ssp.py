@@ -95,9 +95,10 @@ def test_libcosim_and_ecos_run_the_three_configurations_as_fmpy_does(package, ne
         params = parameter_set(package, config)
         assert results[f"libcosim:{config}"] == fmpy_run(new_sim, params, inputs, True), config
         assert results[f"ecos:{config}"] == fmpy_run(new_sim, params, inputs, False), config
-    # the KVLCC2 set is the tanker: its length, no tunnel thruster, under way at about its 15.5 kn
+    # the KVLCC2 set is the tanker: its length, no tunnel thruster, in its steady 35 deg turn from
+    # t = 0 (init.steady: the rudder is an initial input; the turn's speed loss from 7.97 m/s)
     kvlcc2 = results["libcosim:KVLCC2"]
     assert kvlcc2["ship.L"] == 320.0 and kvlcc2["plant.K_TR"] == 0.0 and kvlcc2["bowThruster.thrust"] == 0.0
-    assert 7.0 < kvlcc2["ship.u"] < 8.2 and kvlcc2["ship.r"] > 0   # m/s; rudder to starboard turns it to starboard
+    assert 2.0 < kvlcc2["ship.u"] < 4.0 and kvlcc2["ship.r"] > 0   # m/s; rudder to starboard turns it to starboard
     # the alternative configuration is another ship: a bigger bow thruster pushes harder
     assert results["libcosim:KTR025"]["bowThruster.thrust"] > 3 * results["libcosim:ExampleVessel"]["bowThruster.thrust"]

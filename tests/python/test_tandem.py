@@ -2,7 +2,8 @@
 propulsion[1].alpha_set = 1 and propulsion[2].alpha_set = 0 the two motors still turn the one
 shaft at one speed; the idle drive's inverter is blocked (no torque, no current, no power) and its
 converter frequency follows the rotor; the running motor carries the whole propeller, held at its
-power limit (converter.P_lim = 1, band 5 %), so the ship slows from its 15.5 kn approach speed.
+power limit (converter.P_lim = 1, band 5 %), so the ship runs slower than at its 15.5 kn (it
+starts in that operating point, init.steady).
 Before the fix the integrator gave up at t = 0.096 s (fmi2Discard after solver.max_steps)."""
 from __future__ import annotations
 
@@ -53,8 +54,15 @@ def test_the_running_motor_carries_the_propeller_within_its_limits(one_off, both
     assert p_pu == pytest.approx(1.05, rel=1e-3)
     # current within I_lim (1 + band) = 1.26 at every accepted step (the FMU's own extreme)
     assert r[P[0] + "I_max_pu"][last] <= 1.2 * 1.05
-    # slower shaft and ship than with both drives on, but still under way near 15.5 kn
+    # slower shaft and ship than with both drives on. Both runs start in their operating points
+    # (init.steady, docs/model.md section 16c): the speed is constant from t = 0, and the speeds'
+    # ratio is the cube root of the shaft powers' (P ~ n^3, T ~ n^2 ~ R ~ u^2 at one advance
+    # ratio): 7.364 / 7.976 m/s = 0.923 (before the steady start the one-motor run began at the
+    # both-motor speed and had slowed to 0.97 of it after 60 s)
     assert r[P[0] + "omega_pu"][last] < e[P[0] + "omega_pu"][last] - 0.03
-    assert 0.97 * e["ship.u"][last] < r["ship.u"][last] < e["ship.u"][last]
+    for run in (r, e):
+        assert run["ship.u"][last] == pytest.approx(run["ship.u"][0], rel=1e-6)
+    p_both = sum(e[q + "M_pu"][last] * e[q + "omega_pu"][last] for q in P)
+    assert r["ship.u"][last] / e["ship.u"][last] == pytest.approx((p_pu / p_both) ** (1 / 3), rel=0.01)
     # and the running drive's input power is its shaft power plus the losses
     assert r[P[0] + "P_in"][last] > r[P[0] + "P_shaft"][last] > 0.0

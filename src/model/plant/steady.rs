@@ -9,7 +9,7 @@
 //!   (drives stopped, the sets carrying the hotel load in their exact closed-form equilibrium,
 //!   `genset::steady_state`): a start from rest is a run-up by the inputs' choice, and the
 //!   paper's maneuver keeps its figures bit for bit. Under way with no drive commanded the ship
-//!   coasts: there is no equilibrium under way, the old start is kept and a warning says so.
+//!   coasts: there is no equilibrium under way, the old start is kept and the log says so.
 //! * **Unknowns** ([`Plant::steady_unknowns`], one rule per line): every state, except the
 //!   trajectory X̄1, Ȳ1, ψ (a moving ship's position and heading change at every equilibrium;
 //!   the body-frame equations do not depend on them), the states of an absent thruster (they
@@ -42,7 +42,7 @@ const MAX_ROUNDS: usize = 4;
 pub enum Steady {
     /// `init.steady` = false or the ship starts at rest: the old start.
     Off,
-    /// The old start, and why (a warning for the log).
+    /// The old start, and why (for the log).
     Kept(String),
     /// Solved: the Newton's report (its last solve) and the solves made.
     Solved { report: newton::Report, rounds: usize },
