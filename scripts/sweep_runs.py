@@ -33,9 +33,12 @@ def instance(fmu: str) -> list:
 
 
 def run_point(fmu: str, point: dict) -> dict:
-    """The paper's maneuver at `point` ({axis: value}): both telegraphs to `alpha` (default
-    0.3) and `n_online` sets (default 2) from t = 0, the bow thruster on at T = 15 with pitch
-    +PD_max, to T = 40. Returns the point with the FMU's indicators (D_C and the tactical
+    """The paper's maneuver at `point` ({axis: value}) started under way: both telegraphs at
+    `alpha` (default 0.3) and `n_online` sets (default 2) from t = 0 in the telegraph's steady
+    operating point (vessel.u_start = alpha v0, the steady start's first guess, init.steady:
+    no run-up, so the maps are the thruster start's), the bow thruster on at T = 15 with pitch
+    +PD_max, to T = 40. A point that sets `vessel.u_start` itself keeps it (0: from rest, the
+    run-up's figures as before the steady start); alpha = 0 starts from rest. Returns the point with the FMU's indicators (D_C and the tactical
     diameter in ship lengths, the quality.* margins) and `instance_runs`, how many runs this
     process's instance has made (1 = a new instance)."""
     entry = instance(fmu)
@@ -50,6 +53,8 @@ def run_point(fmu: str, point: dict) -> dict:
     row["instance_runs"] = entry[1]
     try:
         length, v0 = ship.start("ship.L"), ship.start("ship.v0")
+        if alpha > 0.0:
+            values.setdefault("vessel.u_start", alpha * v0)
         ship.initialize(values)
         t15, t40 = T_THRUSTER * length / v0, T_END * length / v0
         ship.step(t15)

@@ -40,10 +40,12 @@ def simulate(fmu_path, md, maneuver, interval=0.5, starts=None, **kw):
     return trial, res, length, v0
 
 
-# short runs: the approach needs ~150 s to settle within 0.5 % of v0 (alpha = 1 from rest)
-SHORT = {"turning": dict(approach_s=150.0, duration_s=200.0), "zigzag": dict(approach_s=150.0, duration_s=120.0),
+# short runs: the turning circle, zig-zag and crash stop start in the steady operating point of their
+# telegraph (init.steady), so a 30 s approach is steady (before the steady start they ran up from rest
+# and needed ~150 s to settle within 0.5 % of v0)
+SHORT = {"turning": dict(approach_s=30.0, duration_s=200.0), "zigzag": dict(approach_s=30.0, duration_s=120.0),
          "thruster-turn": dict(duration_s=250.0), "sway": dict(duration_s=150.0), "paper": {},
-         "crash-stop": dict(approach_s=150.0, duration_s=60.0)}
+         "crash-stop": dict(approach_s=30.0, duration_s=60.0)}
 
 
 @pytest.fixture(scope="module")
