@@ -5,11 +5,17 @@ alpha 1) holds its bus within +-0.05 Hz and +-0.005 U_r for its first 60 s with 
 operating point beyond the plant is refused at fmi2ExitInitializationMode with the reason."""
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import ALPHA, ERROR, OK, LogRecorder, status_of
+from conftest import ALPHA, ERROR, OK, ROOT, LogRecorder, status_of
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import standard_trials as st  # noqa: E402
+import sweep_runs  # noqa: E402
 
 KVLCC2 = {"vessel.preset": 1, ALPHA[0]: 1.0, ALPHA[1]: 1.0, "plant.n_online": 2}
 OUT = ["bus.f", "bus.U_pu", "ship.u", "ship.v", "ship.r", "genset[1].rack_pu", "genset[1].omega_pu",
@@ -81,3 +87,25 @@ def test_an_operating_point_beyond_the_plant_is_refused(new_sim):
     sim2 = new_sim("es2")
     sim2.initialize(values=dict(KVLCC2, **{"plant.P_hotel": 70e6, "init.steady": False}))
     assert status_of(sim2.slave.doStep, 0.0, 0.1) in (OK, 1, 2)
+
+
+def test_the_example_vessels_trial_starts_at_its_approach_speed(fmu_path, md):
+    # the turning circle's approach (to maneuver.start at 60 s): no run-up, the bus steady
+    length, v0 = (float(next(v.start for v in md.modelVariables if v.name == n)) for n in ("ship.L", "ship.v0"))
+    trial = st.build("turning", length=length, v0=v0)
+    assert trial.starts["vessel.u_start"] == v0 and trial.t_start == 60.0
+    r = simulate_fmu(str(fmu_path), stop_time=trial.t_start, step_size=0.1, output_interval=0.1,
+                     start_values=trial.starts, input=trial.table, output=OUT, validate=False)
+    assert np.max(np.abs(r["bus.f"] - 50.0)) <= 0.05 and np.max(np.abs(r["bus.U_pu"] - 1.0)) <= 0.005
+    # alpha = 1 holds the example vessel at its service speed v0 = 13 kn
+    assert r["ship.u"][0] == pytest.approx(v0, rel=1e-6) and r["ship.u"][-1] == pytest.approx(v0, rel=1e-6)
+
+
+def test_the_sweeps_frequency_map_is_the_thruster_starts(fmu_path):
+    # alpha = 0.5: the run-up from rest set f_min = 49.204 Hz for every K_TR <= 0.20; started
+    # under way the dip is the thruster start's and deepens with its size
+    f = [sweep_runs.run_point(str(fmu_path), {"plant.K_TR": k, "alpha": 0.5})["f_min_Hz"] for k in (0.05, 0.15)]
+    assert f[0] > 49.7 and 49.3 < f[1] < 49.5, f
+    # a point from rest (vessel.u_start = 0) keeps the run-up's figure
+    rest = sweep_runs.run_point(str(fmu_path), {"plant.K_TR": 0.05, "alpha": 0.5, "vessel.u_start": 0.0})
+    assert rest["f_min_Hz"] == pytest.approx(49.204, abs=1e-3)

@@ -17,8 +17,9 @@
 //!   and the proportional AVR's unused integrator. The hull's speed is an unknown: the drives'
 //!   set-points decide it; `vessel.u_start` is the Newton's first guess.
 //! * **Discrete state.** The start interlocks, the PMS and the relays are decided at the guess,
-//!   the thrusters' pitch interlock latched if the guess has the thruster up to speed; after
-//!   the solve they are decided again at the solution, and the solve repeated until they agree.
+//!   a commanded thruster that the guess has up to speed counted as running (its pitch
+//!   interlock latched, its start released before the run); after the solve they are decided
+//!   again at the solution, and the solve repeated until they agree.
 //! * **Refusal.** No equilibrium (a load beyond the plant, the engine's rack at its limit) is a
 //!   [`ModelError::NoSteadyState`] naming the Newton's reason and the plant's state at the
 //!   last iterate.
@@ -105,7 +106,7 @@ impl Plant {
 
     /// The Newton's first guess: the old start with the servos at their set-points and a
     /// commanded thruster at its starter's command and near its rated speed.
-    fn steady_guess(&self, y: &mut StateVec) {
+    pub(super) fn steady_guess(&self, y: &mut StateVec) {
         use layout::*;
         for j in 0..N_PROP {
             y[AZIMUTH + j] = if self.azimuth_set(j).is_finite() { self.azimuth_set(j) } else { 0.0 };
@@ -124,13 +125,17 @@ impl Plant {
         }
     }
 
-    /// A copy of the plant with its discrete state decided at `y` (time `t`): the pitch
-    /// interlocks latched where the thruster is up to speed, then the start interlocks, the
-    /// PMS and the relays ([`Plant::set_inputs`] on a copy of `y`).
-    fn steady_probe(&self, t: f64, y: &StateVec) -> Plant {
+    /// A copy of the plant with its discrete state decided at `y` (time `t`): where a
+    /// commanded thruster is up to speed its pitch interlock is latched and its start counts as
+    /// released (it started before the run: the PMS's start interlock judges starts, and a
+    /// released start stays released while it is commanded); then the other starts, the PMS
+    /// and the relays ([`Plant::set_inputs`] on a copy of `y`).
+    pub(super) fn steady_probe(&self, t: f64, y: &StateVec) -> Plant {
         let mut p = self.clone();
         for h in (0..N_THR).filter(|&h| self.d.thr_present[h]) {
-            p.thr_ready[h] = thruster::ready(&self.d.thr[h], y[layout::OMEGA_TH + h], y[layout::GAMMA_TH + h]);
+            let running = thruster::ready(&self.d.thr[h], y[layout::OMEGA_TH + h], y[layout::GAMMA_TH + h]);
+            p.thr_ready[h] = running;
+            p.sw.thr_permit[h] = running && self.inputs.thr_gamma_set[h] > 0.0;
         }
         let mut yc = *y;
         p.set_inputs(self.inputs, t, &mut yc);
@@ -154,6 +159,7 @@ impl Plant {
             if next.sw == probe.sw && next.thr_ready == probe.thr_ready {
                 next.within_limits(y)?;
                 self.thr_ready = next.thr_ready;
+                self.sw.thr_permit = next.sw.thr_permit;
                 return Ok(Steady::Solved { report, rounds: round });
             }
             probe = next;

@@ -136,3 +136,19 @@ fn kvlcc2_with_one_drive_off_starts_at_its_power_limit() {
     assert!((p_pu - 1.05).abs() < 1e-3, "shaft power {p_pu} of rated (P_lim (1 + band) = 1.05)");
     assert_eq!(y[layout::OMEGA_M], y[layout::OMEGA_M + 1], "one shaft");
 }
+
+#[test]
+fn a_thruster_running_at_the_start_is_solved_with_its_interlock_latched() {
+    // the example vessel under way with the bow thruster on at full pitch from t = 0
+    let mut plant = Plant::new(example_under_way()).unwrap();
+    plant.inputs.alpha_set = [1.0; N_PROP];
+    plant.inputs.thr_gamma_set[0] = 1.0;
+    plant.inputs.thr_pitch_set[0] = 1.0;
+    let (y, s) = plant.initialize(0.0).unwrap();
+    assert!(matches!(s, Steady::Solved { .. }), "{s:?}");
+    let (d, i) = largest_solved_derivative(&plant, &y);
+    assert!(d <= steady::TOL, "state {i}: dy/dt = {d:e}");
+    assert!(plant.thr_ready[0] && plant.sw.thr_permit[0], "interlock latched, start released");
+    assert_eq!((y[layout::GAMMA_TH], y[layout::PITCH]), (1.0, 1.0));
+    assert!(y[layout::OMEGA_TH] > 0.95 && y[layout::HULL + 2] != 0.0, "thruster up to speed, the ship turning");
+}
