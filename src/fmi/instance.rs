@@ -249,8 +249,12 @@ impl Instance {
             Steady::Off => {}
             Steady::Kept(why) => self.log_event(why),
             Steady::Solved { report: r, rounds } => self.log_event(&format!(
-                "init.steady: operating point solved in {} Newton iteration(s) ({rounds} solve(s), {} right-hand sides), largest derivative {:.3e} -> {:.3e} /s",
-                r.iterations, r.n_rhs, r.residual_start, r.residual
+                "init.steady: operating point solved in {} {} ({rounds} solve(s), {} right-hand sides), largest derivative {:.3e} -> {:.3e} /s",
+                r.iterations,
+                if r.continuation { "step(s) of pseudo-transient continuation (the damped Newton found no direction from the first guess)" } else { "Newton iteration(s)" },
+                r.n_rhs,
+                r.residual_start,
+                r.residual
             )),
         }
     }
