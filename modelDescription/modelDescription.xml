@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{f5f4aa1d-7488-815f-bc7e-ef919157d50b}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{d469bfdd-759d-825e-8c16-db335b410d84}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1317,6 +1317,9 @@
     <ScalarVariable name="vessel.velocity_frame" valueReference="15005" description="Frame of vessel.u, vessel.v: 0 = body frame (surge, sway), 1 = earth frame (north, east velocities), rotated into the body frame by vessel.psi" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="init.steady" valueReference="15020" description="Steady-state initialisation: a run that starts under way (vessel.u_start &gt; 0, a drive commanded) starts in the operating point of its parameters and initial inputs, solved by a Newton method at fmi2ExitInitializationMode (every solved derivative within 1e-9 per unit/s; the speed is solved, vessel.u_start is the first guess; docs/model.md section 16c); an operating point that does not exist is refused. false: the old start (drives at alpha_set, the generator sets carrying the hotel load only). At rest the start is the same either way" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
     <ScalarVariable name="mmg.x_G" valueReference="15100" description="Longitudinal position of G from midship x_G (m, + forward)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
@@ -1795,8 +1798,8 @@
       <Unknown index="200"/>
       <Unknown index="201"/>
       <Unknown index="202"/>
-      <Unknown index="496"/>
       <Unknown index="497"/>
+      <Unknown index="498"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -1979,7 +1982,6 @@
       <Unknown index="202"/>
       <Unknown index="205"/>
       <Unknown index="386"/>
-      <Unknown index="458"/>
       <Unknown index="459"/>
       <Unknown index="460"/>
       <Unknown index="461"/>
@@ -2023,6 +2025,7 @@
       <Unknown index="499"/>
       <Unknown index="500"/>
       <Unknown index="501"/>
+      <Unknown index="502"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

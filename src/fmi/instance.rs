@@ -223,11 +223,12 @@ impl Instance {
         for line in super::estimate_log::lines(&self.core.data) {
             self.log_event(&line);
         }
-        let mut y = plant
-            .initial_state()
+        // the initial state (with init.steady the operating point, `model/plant/steady.rs`)
+        // and the discrete state at the start (breakers, start interlocks, the first samples)
+        let (y, steady) = plant
+            .initialize(self.core.time)
             .map_err(|e| Failure::error(format!("the model has no initial state for its parameters: {e}")))?;
-        // the discrete state at the start (breakers, start interlocks, the first samples)
-        plant.set_inputs(self.core.data.inputs, self.core.time, &mut y);
+        self.log_steady(&steady);
         let events = plant.take_events();
         self.log_model_events(&events);
         self.core.data.outputs = plant.outputs(self.core.time, &y);
@@ -244,6 +245,24 @@ impl Instance {
         self.log_event(&format!("fmi2ExitInitializationMode: initialized at t = {} s", self.core.time));
         self.supply_logged = None;
         Ok(self.log_supply_change("fmi2ExitInitializationMode"))
+    }
+
+    /// Logs what the steady-state initialisation did (category `logEvents`): its Newton's
+    /// figures, or why it kept the old start (a coasting start is the user's choice, not a fault).
+    fn log_steady(&self, steady: &crate::model::Steady) {
+        use crate::model::Steady;
+        match steady {
+            Steady::Off => {}
+            Steady::Kept(why) => self.log_event(why),
+            Steady::Solved { report: r, rounds } => self.log_event(&format!(
+                "init.steady: operating point solved in {} {} ({rounds} solve(s), {} right-hand sides), largest derivative {:.3e} -> {:.3e} /s",
+                r.iterations,
+                if r.continuation { "step(s) of pseudo-transient continuation (the damped Newton found no direction from the first guess)" } else { "Newton iteration(s)" },
+                r.n_rhs,
+                r.residual_start,
+                r.residual
+            )),
+        }
     }
 
     /// `fmi2Terminate`.

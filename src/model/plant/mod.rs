@@ -52,8 +52,10 @@ mod handoff;
 pub mod events;
 mod hydro;
 mod params;
+mod steady;
 mod switchgear;
 mod thrust;
+pub use steady::Steady;
 pub use params::{GridParams, Params, PlantParams, ShipParams};
 pub use external::{FRAME_BODY, FRAME_NED, PSI_MAX_RAD, R_MAX_RAD_S, U_MAX_M_S};
 pub use thrust::{thrust_ratings_of, ThrustRatings};
@@ -566,3 +568,5 @@ impl Plant {
 mod tests;
 #[cfg(test)]
 mod peak_tests;
+#[cfg(test)]
+mod steady_tests;

@@ -146,6 +146,10 @@ pub struct Params {
     pub hull_external: bool,
     /// Frame of `Inputs::vessel` u, v: 0 = body (surge, sway), 1 = earth (north, east).
     pub velocity_frame: i32,
+    /// Start a run under way in its steady operating point (`steady.rs`, docs/model.md §16c).
+    /// Default true; false keeps the start of the drives at their set-points on the sets
+    /// carrying the hotel load only.
+    pub init_steady: bool,
 }
 
 impl Default for Params {
@@ -182,6 +186,7 @@ impl Default for Params {
             hull_estimate_nonlinear: 2,
             hull_external: false,
             velocity_frame: 0,
+            init_steady: true,
         }
     }
 }
