@@ -76,8 +76,13 @@ def new_hull(hull_model):
 
 
 def ship_values(variables, external):
+    """Both modes start from the same state, the drives at their set-points and the hull at u0
+    (`init.steady` = false): the steady start (docs/model.md §16c) would put the closed ship at
+    its solved speed and the external plant at the given u0, a difference of initial state, not
+    of the coupling these tests measure; the steady start of the external plant is tested in
+    src/model/plant/steady_tests.rs."""
     u0 = ALPHA * float(variables["ship.v0"].start)
-    return {"hull.external": external, "plant.K_TR": K_TR, "vessel.u_start": u0,
+    return {"hull.external": external, "plant.K_TR": K_TR, "vessel.u_start": u0, "init.steady": False,
             "propulsion[1].alpha_set": ALPHA, "propulsion[2].alpha_set": ALPHA, **({"vessel.u": u0} if external else {})}
 
 
@@ -283,7 +288,9 @@ def test_with_the_mmg_hull_the_screw_loads_are_the_actuator_forces(new_sim):
         sim.slave.enterInitializationMode()
         sim.set("vessel.preset", 1)
         u0 = 7.97
-        for name, value in {"hull.external": external, "vessel.u_start": u0, "propulsion[1].alpha_set": 0.8,
+        # the same start state in both modes (init.steady = false: see ship_values)
+        for name, value in {"hull.external": external, "vessel.u_start": u0, "init.steady": False,
+                            "propulsion[1].alpha_set": 0.8,
                             "propulsion[2].alpha_set": 0.8, **({"vessel.u": u0} if external else {})}.items():
             sim.set(name, value)
         sim.slave.exitInitializationMode()
