@@ -77,7 +77,8 @@ def run_once(fmu: str, method: int, step: float):
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")))
+    ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")),
+                    help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
     ap.add_argument("--step", type=float, default=0.1, help="communication step (s)")
     ap.add_argument("--repeats", type=int, default=3, help="runs per method; the fastest is shown")
     a = ap.parse_args()

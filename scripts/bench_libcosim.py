@@ -46,11 +46,13 @@ def run(fmu: str, t_end: float, rtol: float, instances: int, method: int) -> flo
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")))
-    ap.add_argument("--out", default=os.path.join(ROOT, "out"))
-    ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--no-plot", action="store_true")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")),
+                    help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out"), help="directory of the plot (default out/)")
+    ap.add_argument("--repeats", type=int, default=3, help="runs per point; the fastest counts (default 3)")
+    ap.add_argument("--no-plot", action="store_true", help="print the table only, draw no plot")
     a = ap.parse_args()
     if not os.path.exists(a.fmu):
         print(f"bench_libcosim: no FMU at {a.fmu} (scripts/build-fmu builds it)", file=sys.stderr)

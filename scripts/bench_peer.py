@@ -191,11 +191,14 @@ def scenario(name, md, unzip, start, a):
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")))
-    ap.add_argument("--scenario", choices=("hotel", "straight", "maneuver", "all"), default="all")
-    ap.add_argument("--rtol", type=float, default=1e-6)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")),
+                    help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
+    ap.add_argument("--scenario", choices=("hotel", "straight", "maneuver", "all"), default="all",
+                    help="the scenario to run (default all: the three in turn)")
+    ap.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance of both sides (default 1e-6)")
+    ap.add_argument("--repeats", type=int, default=3, help="runs per side; the fastest counts (default 3)")
     a = ap.parse_args()
     if not os.path.exists(a.fmu):
         print(f"bench_peer: no FMU at {a.fmu} (scripts/build-fmu builds it)", file=sys.stderr)

@@ -38,14 +38,18 @@ def d_c(fmu: str, k_tr: float, value: float, coef: str = "hull.C66", held: dict 
     return ind.turning_diameter / length
 
 
+class Formatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """The options with their defaults, the description and epilog as written."""
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
-                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+                                 formatter_class=Formatter)
     ap.add_argument("--fmu", default=trials.FMU, help="the FMU to run")
     ap.add_argument("--target", type=float, default=4.0, help="D_C in ship lengths")
     ap.add_argument("--ktr", type=float, default=0.15, help="K_TR of the calibration run")
     ap.add_argument("--rtol", type=float, default=1e-4, help="relative tolerance on D_C")
-    ap.add_argument("--coef", default="hull.C66", help="the coefficient solved for (default hull.C66)")
+    ap.add_argument("--coef", default="hull.C66", help="the coefficient solved for")
     ap.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE", help="parameters held at a value")
     args = ap.parse_args(argv)
     import fmpy

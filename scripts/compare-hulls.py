@@ -61,9 +61,9 @@ def plot(rows, path: str) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--ktr", type=float, nargs="+", default=[0.15, 0.20])
+    ap.add_argument("--ktr", type=float, nargs="+", default=[0.15, 0.20], help="the K_TR values to run (default 0.15 0.20)")
     ap.add_argument("--plot", default=None, help="draw the tracks into this PNG")
-    ap.add_argument("--fmu", default=trials.FMU)
+    ap.add_argument("--fmu", default=trials.FMU, help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
     args = ap.parse_args(argv)
     rows = run_all(args.fmu, args.ktr)
     print(f"{'hull':6s} {'K_TR':>5s} {'D_C/L':>7s} {'tactical/L':>10s} {'advance/L':>9s} {'transfer/L':>10s}")

@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Checks the four-quadrant propeller's Fourier coefficients (src/model/propeller4q.rs,
+"""Usage: scripts/propeller4q_check.py [--json]     (--json: the figures as one JSON object)
+
+Checks the four-quadrant propeller's Fourier coefficients (src/model/propeller4q.rs,
 docs/model.md §10.1) in the first quadrant against an independent source: the Wageningen
 B-series open-water regression polynomials of Oosterveld & van Oossanen (1975), "Further
 computer-analyzed data of the Wageningen B-screw series", ISP 22 (K_T: 39 terms, K_Q: 47 terms,
@@ -14,8 +16,6 @@ best: the least-squares fit of K_T and 10 K_Q over J = 0 ... 0.9 on a grid of P/
 1.40 (step 0.01) and A_E/A_0 = 0.40 ... 1.00 (step 0.05). The second to fourth quadrants are not
 checked: no independent transcription of the four-quadrant tables was at hand (docs/model.md
 §10.1). Plain Python (no numpy); writes nothing.
-
-Usage: scripts/propeller4q_check.py [--json]     (--json: the figures as one JSON object)
 """
 from __future__ import annotations
 

@@ -22,9 +22,22 @@ def help_first(doc: str | None) -> None:
         return
     ensure()
     if os.path.realpath(sys.prefix) != os.path.realpath(VENV):
-        print((doc or "").strip())
+        print(usage_first(doc))
         print("\n(the full option list once scripts/setup has made .venv)")
         sys.exit(0)
+
+
+def usage_first(doc: str | None) -> str:
+    """A command's docstring as its help: its "Usage:" line (with the indented lines that
+    continue it) first, as "usage: ..." like argparse's, then the rest."""
+    lines = (doc or "").strip().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("Usage:"):
+            j = i + 1
+            while j < len(lines) and lines[j].startswith(" ") and lines[j].strip():
+                j += 1
+            return "\n".join(["usage:" + line[len("Usage:"):], *lines[i + 1:j], "", *lines[:i], *lines[j:]]).rstrip()
+    return "\n".join(lines)
 
 
 def library_module(doc: str | None) -> None:
