@@ -6,6 +6,8 @@ fmu_instance.py, to every worker) and its per-process instance cache survives ac
 """
 from __future__ import annotations
 
+import os
+
 if __name__ == "__main__":
     import venv_python
 
@@ -65,3 +67,18 @@ def run_point(fmu: str, point: dict) -> dict:
         row.update({col: float("nan") for col in RESULTS})
         row["error"] = f"{type(exc).__name__}: {exc}"
     return row
+
+
+def run_shipped_point(shipped: str, point: dict) -> dict:
+    """run_point on a Dask worker, on the FMU that scripts/sweep shipped to it through Dask
+    (an UploadFile worker plugin writes it into the worker's local directory as `shipped`):
+    the worker opens no path of the submitting machine. The process's one instance serves one
+    run at a time: a worker of several threads is refused with the reason."""
+    from distributed import get_worker
+
+    worker = get_worker()
+    if worker.state.nthreads != 1:
+        raise RuntimeError(f"scripts/sweep: worker {worker.address} runs {worker.state.nthreads} threads; the sweep "
+                           "keeps one FMU instance per process: start it with `dask worker --nthreads 1` "
+                           "(and --nworkers N for N processes)")
+    return run_point(os.path.join(worker.local_directory, shipped), point)
