@@ -1599,7 +1599,7 @@
     <ScalarVariable name="solver.h_max" valueReference="19003" description="Largest sub-step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_steps" valueReference="19010" description="Bound on the work of one fmi2DoStep: at most this many integrator step attempts (accepted + rejected sub-steps), then fmi2Discard with a log line; the default 100000 is about 5.7 times the attempts of the whole paper&apos;s maneuver (389 s) and ends a call after about 1 s of work" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="solver.max_steps" valueReference="19010" description="Bound on the work of one fmi2DoStep: at most this many integrator step attempts (accepted + rejected sub-steps), then fmi2Discard with a log line; the default 100000 is several times the attempts of the whole paper&apos;s maneuver (389 s; docs/performance.md section 4.2) and ends a call within a second of work" causality="parameter" variability="tunable" initial="exact">
       <Integer min="1" start="100000"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="19020" description="Integration method: 0 = Runge-Kutta-Merson 4(5), the paper&apos;s (default); 1 = Rosenbrock-W ROS34PW2, linearly implicit, for the stiff electrical and shaft modes (docs/performance.md)" causality="parameter" variability="fixed" initial="exact">

@@ -46,7 +46,7 @@ fn figures(run: &electric_ship::scenario::Run) -> [(&'static str, f64); 9] {
 /// the heading and the electrical extremes, the same events located. Measured: track and
 /// heading ≤ 6.6e-9, the electrical extremes ≤ 6.7e-6 (located between samples,
 /// docs/model.md §16b.1; 7.0e-5 while they were only sampled at accepted steps and located
-/// events, before the LU window of docs/performance.md §2e).
+/// events, before the LU window of docs/performance.md §5.1).
 #[test]
 fn rosenbrock_against_rkm_on_the_paper_maneuver() {
     let tight = Tolerances { rtol: 1e-9, atol: 1e-11, ..Tolerances::default() };

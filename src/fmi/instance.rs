@@ -402,7 +402,7 @@ impl Instance {
                 core.time = t_end;
                 core.y = y;
                 core.last_step = Status::Ok;
-                // formatted only when the category is on (≈ 1 µs per call otherwise spent for nothing)
+                // formatted only when the category is on (else its formatting is work for nothing)
                 if self.logger.is_enabled(LogCategory::Solver) {
                     self.logger.log(
                         Status::Ok,

@@ -7,12 +7,11 @@
 //! integrator (accepted plus rejected sub-steps; the bisection that locates an event is not
 //! counted); one more gives `fmi2Discard` with a log line that names the parameter, the slave
 //! stops at the last accepted time (`fmi2LastSuccessfulTime`) as after any failed step.
-//! The default, [`DEFAULT_MAX_STEPS`] = 100,000, is about 5.7 times the attempts of the whole
-//! paper's maneuver (389 s, 12,378 accepted and 5,148 rejected sub-steps at rtol 1e-6: the step
-//! is held near 0.034 s by the stability of the propulsion motors' slip mode, whatever the
-//! tolerance), so one call may cover some 2,000 s of simulated time at that limit, and it ends
-//! a call after about 0.8 s of work (8 µs per attempt: six right-hand sides of ≈ 1.3 µs)
-//! instead of the 66 s a single step of 10⁶ s took without a bound.
+//! The default, [`DEFAULT_MAX_STEPS`] = 100,000, is several times the attempts of the whole
+//! paper's maneuver (389 s; the step is held near Merson's stability limit of the propulsion
+//! motors' slip mode whatever the tolerance, so the attempts grow with the simulated time, not
+//! with the tolerance): one call may cover a few thousand seconds of simulated time and ends
+//! within a second of work, where a single step of 10⁶ s ran on without a bound. The counts and the cost per attempt: docs/performance.md §4.2.
 //!
 //! # The end of a step
 //! The integrator's step-size control is deterministic but, working at its stability limit,

@@ -7,9 +7,8 @@
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
 
 /// `√(a² + b²)`: the plain formula (the model's per-unit and SI magnitudes are far from
-/// the limits of `f64`), with libm's `hypot` — exact to the last bit, but about ten times
-/// slower, a third of the right-hand side's time (docs/performance.md) — only where the
-/// squares over- or underflow.
+/// the limits of `f64`), with libm's `hypot` — exact to the last bit, but several times
+/// slower, and called in every right-hand side — only where the squares over- or underflow.
 pub fn modulus(a: f64, b: f64) -> f64 {
     let s = (a * a + b * b).sqrt();
     if s.is_finite() && s > 1e-150 {

@@ -29,8 +29,8 @@ pub fn finite_or_zero(x: f64) -> f64 {
     }
 }
 
-/// `x.rem_euclid(m)` for a modulus `m > 0`, bit for bit, without the `fmod` call (≈ 70
-/// instructions) when `|x| < m`: there `x % m` is `x` exactly (fmod is exact and the
+/// `x.rem_euclid(m)` for a modulus `m > 0`, bit for bit, without the `fmod` call when
+/// `|x| < m`: there `x % m` is `x` exactly (fmod is exact and the
 /// quotient truncates to 0), so only the sign fix-up `r + m` of `f64::rem_euclid` remains.
 pub fn rem_euclid(x: f64, m: f64) -> f64 {
     let r = if x.abs() < m { x } else { x % m };

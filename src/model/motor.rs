@@ -317,7 +317,7 @@ impl UnitCircuit {
 /// [`operating_point_rated`] at stator voltage `u` (per unit, ≥ 0) from the circuit solved at
 /// unit voltage for the same (α, ω̄): `I, I_r ∝ u`, flux ∝ u, torque ∝ u² (equal to the
 /// direct solution to rounding).
-#[inline] // kept in the plant's evaluation (3 calls each): out of line, the stiff run took 1.4 M instructions more
+#[inline] // kept in the plant's evaluation (3 calls each): out of line it costs measurably more (docs/performance.md §2)
 pub fn operating_point_scaled(p: &MotorParams, rated: &RatedPoint, unit: &UnitCircuit, u: f64, omega: f64) -> MotorPoint {
     let c1 = &unit.c;
     let c = Circuit {

@@ -50,8 +50,8 @@ impl Method {
     }
 
     /// Its default step control: PI for RKM (its step is held at the stability limit, where
-    /// the I law oscillates), the I law for ROS34PW2 (its step is held by accuracy; PI costs
-    /// 1.7–8 % more instructions on the paper's maneuver, docs/performance.md §1b).
+    /// the I law oscillates), the I law for ROS34PW2 (its step is held by accuracy, and PI
+    /// takes more steps there: docs/performance.md §5).
     pub fn default_pi_control(self) -> bool {
         self == Method::Rkm
     }

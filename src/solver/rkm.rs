@@ -13,13 +13,13 @@
 //!   limited to `[h_min, h_max]`. After a rejection the next accepted step may not grow
 //!   (Hairer's `facmax = 1` after a reject, HNW I §II.4). Where stability rather than
 //!   accuracy limits the step (the paper's maneuver: the motors' slip mode), the pure
-//!   `‖err‖^(−1/5)` law oscillates around the limit; the PI law damps it (on the paper's
-//!   maneuver the rejected share is 17 % with the I law, 0.1 % with PI, docs/performance.md).
+//!   `‖err‖^(−1/5)` law oscillates around the limit; the PI law damps it (the rejected shares
+//!   on the paper's maneuver: docs/performance.md §4, bounded by `tests/solver_steps.rs`).
 //!   β must stay below 0.2/1.75 ≈ 0.114, else a run of tiny errors would shrink the step. PI
 //!   control is RKM's default; [`Rkm::set_pi_control`]`(false)` (`solver.pi_control = false`)
 //!   selects β = 0, the I law `h · clamp(0.9 · ‖err‖^(−1/5), 0.2, 5)` after every step. The
 //!   stiff option defaults to the I law ([`Method::default_pi_control`]; its step is held by
-//!   accuracy, and PI takes 1.7–8 % more instructions there, docs/performance.md §1b).
+//!   accuracy, and PI takes more steps there, docs/performance.md §5).
 //! * **Starting step**: the first call (or the first after [`Rkm::reset`]) takes Hairer's
 //!   starting-step heuristic (HNW I §II.4, "Starting step size", steps (a)–(f), with p = 4;
 //!   one extra right-hand-side evaluation), clamped to `[h_min, h_max]`. Every later call

@@ -17,9 +17,9 @@
 //! **The W matrix.** One LU factorisation of `I − h'γJ` serves every step `h` with `h/h'`
 //! in `[1/`[`LU_WINDOW`]`, LU_WINDOW]` (1.15): a W-method keeps its order with any W, here
 //! `W = (h'/h)·J`, whose stiff modes are still damped (|R(hλ)| ≤ 0.27 for hλ ≤ −27 across the
-//! window, against 0.08 with W = J; docs/performance.md §2e). Under the I law the step changes
-//! at almost every step, so this cuts the factorisations by three quarters (1 s
-//! communication step: 1,205 → 276) for more rejected steps (53 → 67). The factors
+//! window, against 0.08 with W = J, from the tableau). Under the I law the step changes at
+//! almost every step, so this saves most factorisations for a few more rejected steps (the
+//! counts: docs/performance.md §5.1). The factors
 //! are sparse, on the kept Jacobian's own pattern ([`Sparse`]), or dense with partial
 //! pivoting (nalgebra, fixed size, on the stack) when the sparse factors would grow; the
 //! stages in the variables of [`Transformed`] (no product with `J`); three new right-hand
@@ -37,12 +37,10 @@
 //! forward difference in `t` (one right-hand side per refresh). The W matrix's symbolic
 //! analysis (elimination order, fill, operation lists) is made on the known pattern when it
 //! covers the new Jacobian ([`Sparse::rebuild_within`]), so it is redone only when the
-//! pattern grows (8 analyses for the 66 new Jacobians of the paper's maneuver at a 1 s
-//! communication step, against 29 when every change of pattern was analysed) and a refresh
-//! refills the values only; it is a function of the carried
-//! Jacobian and pattern, so a restored state factors the same (docs/performance.md §2g).
-//! Measured and not kept: Schubert's sparse secant update of the kept Jacobian in place of
-//! the refresh after a rejected step (more steps and rejections, §2g). The kept Jacobian,
+//! pattern grows, and a refresh refills the values only; it is a function of the carried
+//! Jacobian and pattern, so a restored state factors the same. Measured and not kept:
+//! Schubert's sparse secant update of the kept Jacobian in place of the refresh after a
+//! rejected step (more steps and rejections; docs/performance.md §5.4). The kept Jacobian,
 //! its age, the factored step and the pattern are the carried state ([`Work::save`]).
 //! Nothing is allocated per step.
 
@@ -83,12 +81,11 @@ pub const B_HAT: [f64; 4] = [3.781_090_314_581_936_9e-1, -9.604_229_221_242_317_
 /// Error-control exponent 1/(q+1), q = 2 the embedded order.
 pub const EXPONENT: f64 = 1.0 / 3.0;
 /// The LU factors of `I − h'γJ` serve every step `h` with `h/h'` in `[1/LU_WINDOW,
-/// LU_WINDOW]` (the method then uses `W = (h'/h)·J`; docs/performance.md §2e: 1.05–1.2
-/// measured alike, 1.15 the fewest instructions with the fewest added rejections; 2 and 3
-/// cost rejected steps).
+/// LU_WINDOW]` (the method then uses `W = (h'/h)·J`; the windows measured, and why 1.15:
+/// docs/performance.md §5.4).
 pub const LU_WINDOW: f64 = 1.15;
-/// Accepted steps after which the Jacobian is refreshed even if all went well (measured in
-/// docs/performance.md §2e: 30–70 and 200–400 cost more instructions).
+/// Accepted steps after which the Jacobian is refreshed even if all went well (the flat
+/// optimum of the ages measured in docs/performance.md §5.4).
 pub const JAC_MAX_AGE: u32 = 100;
 
 /// The tableau in the variables `u_i = Σ_{j≤i} γ_ij k_j` (`γ_ii = γ`; Γ = (γ_ij), `k = Γ⁻¹u`),

@@ -2,7 +2,7 @@
 //! a sparse LU factorisation on the kept Jacobian's own pattern.
 //!
 //! The plant's 25 × 25 Jacobian has 74–106 non-zero entries along the paper's maneuver
-//! (docs/performance.md §2, `cargo run --release --bin spectrum -- --pattern`): a dense
+//! (docs/performance.md §5.1, `cargo run --release --bin spectrum -- --pattern`): a dense
 //! factorisation of `I − c·J` and its triangular solves do several times the work they
 //! need. [`Sparse`] keeps `J`'s exactly non-zero entries (`W` is `I − c·J` to rounding,
 //! nothing is dropped) and an analysis of their pattern — an elimination order, the filled
@@ -12,7 +12,7 @@
 //! stiff method passes its known pattern, so the analysis is made once per pattern) — and,
 //! for each `c`,
 //! the numeric factors (Doolittle, row by row: `L` unit lower, `U` upper, reciprocals of the
-//! pivots), computed by loops over those lists (docs/performance.md §2b, §2f).
+//! pivots), computed by loops over those lists (docs/performance.md §5.1).
 //! The order is the Markowitz order on the diagonal ([`markowitz`]; Duff–Erisman–Reid,
 //! "Direct Methods for Sparse Matrices", §7.2; ties to the lower index): on the maneuver's
 //! Jacobian at t = 194.7 s it leaves 91 off-diagonal entries in `L` and `U` and needs 68
@@ -114,7 +114,7 @@ struct SolveRow {
 /// over these precomputed slots (the analyse / factorise / solve split of sparse direct
 /// solvers), with no search of the pattern. The factorisation computes each slot as one
 /// dot product, `w_rj − Σ_k l_rk u_kj` over `k` ascending, accumulated in a register and
-/// stored once (docs/performance.md §2f): for every entry the same subtractions in the same
+/// stored once (docs/performance.md §5.1): for every entry the same subtractions in the same
 /// order as the row-by-row elimination `w_rj −= l_rk u_kj`, so the factors are the same to
 /// the bit.
 #[derive(Clone, Debug)]

@@ -1,7 +1,7 @@
 //! The stiff method's sparse LU: the symbolic side of [`Sparse`](super::wmatrix::Sparse)'s
 //! analysis — the elimination order (Markowitz on the diagonal, [`markowitz`]; minimum degree
 //! for comparison in the tests) and the filled pattern it leaves ([`fill`]), on patterns kept
-//! as bit masks (docs/performance.md §2f). Moved out of `wmatrix.rs` as it was.
+//! as bit masks (docs/performance.md §5.1). Moved out of `wmatrix.rs` as it was.
 
 #![allow(clippy::needless_range_loop)] // row and column indices, as the formulas write them
 
@@ -72,7 +72,7 @@ pub(super) fn markowitz<const N: usize>(mask: &[u64; N]) -> [u8; N] {
 /// Minimum-degree order of the pattern `mask` (row `i`'s columns as bits) made symmetric:
 /// repeatedly eliminates the remaining node with the fewest remaining neighbours (the lowest
 /// index on ties) and joins its neighbours into a clique (the fill its elimination makes).
-/// The order before docs/performance.md §2f, kept to compare [`markowitz`] with.
+/// The order before the minimum-degree one (docs/performance.md §5.1), kept to compare [`markowitz`] with.
 #[cfg(test)]
 pub(super) fn min_degree<const N: usize>(mask: &[u64; N]) -> [u8; N] {
     let mut adj = [0u64; N];

@@ -4,7 +4,7 @@ depend on and stored, so a set after a read must show in the next read. Checked:
 that reads every parameter after each of a series of sets reads exactly (IEEE bytes) what a
 fresh instance given the same sets reads, in initialization mode and after
 fmi2ExitInitializationMode. (That the reads evaluate nothing is counted in
-tests/effective_cache.rs; the cost is in docs/performance.md section 1b.)
+tests/effective_cache.rs; the cost is in docs/performance.md section 6.)
 """
 from __future__ import annotations
 

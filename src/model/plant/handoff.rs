@@ -64,7 +64,7 @@ fn same_switchgear(a: &Switchgear, b: &Switchgear) -> bool {
         let Relay { picked, t_pick } = x;
         (*picked == y.picked) & (*t_pick == y.t_pick)
     };
-    // by index: the iterators' zip or fold cost 0.07–0.14 M more instructions in the stiff run
+    // by index: the iterators' zip or fold cost more instructions (docs/performance.md §4.3)
     let mut relays_same = true;
     #[allow(clippy::needless_range_loop)]
     for i in 0..relays.len() {
