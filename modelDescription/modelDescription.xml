@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{068056e5-310f-8eaa-b288-ee3d5b7cc094}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{e937e1f6-cdc8-8bd1-b938-29565689831d}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1215,8 +1215,8 @@
     <ScalarVariable name="converter.P_brake_pu" valueReference="14002" description="Largest regenerated shaft power a propulsion drive accepts, per unit of rated motor power: the braking resistor&apos;s rating (diode front end) or the regeneration limit (active front end)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="vessel.preset" valueReference="15000" description="Vessel preset: 0 = the example vessel Arcticaborg (paper hull, two pods), 1 = KVLCC2 full scale (MMG standard method, one screw and rudder). Replaces every parameter the user has not set (set values keep precedence in either order)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="vessel.preset" valueReference="15000" description="Vessel preset: 0 = the example vessel Arcticaborg (paper hull, two pods), 1 = KVLCC2 full scale (MMG standard method, one screw and rudder), 2 = the DP vessel of the OSP dp-ship demo (OSOM: 107 m, two azimuth pods, bow tunnel thruster, plant sized to the demo). Replaces every parameter the user has not set (set values keep precedence in either order)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="hull.model" valueReference="15001" description="Hull model: 0 = the paper (P29)-(P34) with pods and rudder (P35); 1 = MMG standard method (Yasukawa &amp; Yoshimura 2015) with its own propeller and rudder" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>

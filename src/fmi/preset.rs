@@ -66,6 +66,17 @@ mod tests {
     }
 
     #[test]
+    fn the_dp_vessel_preset_sets_its_parameters_and_keeps_the_users() {
+        let mut d = Data::default();
+        set(&mut d, "pms.start_delay", Value::Real(12.0));
+        set(&mut d, "vessel.preset", Value::Integer(2));
+        let mut dp = crate::model::vessel_dp::dp_vessel();
+        assert_ne!(dp.pms.start_delay_s, 12.0);
+        dp.pms.start_delay_s = 12.0;
+        assert_eq!(d.params, dp);
+    }
+
+    #[test]
     fn back_to_the_example_vessel_restores_its_defaults() {
         let mut d = Data::default();
         set(&mut d, "vessel.preset", Value::Integer(1));

@@ -37,6 +37,7 @@ pub mod tandem;
 pub mod thruster;
 pub mod zigzag;
 pub mod vessel;
+pub mod vessel_dp;
 
 pub use io::{Inputs, Outputs, MAX_SETS, N_PROP, N_THR};
 pub use plant::{layout, GridParams, Params, Plant, PlantParams, ShipParams, StateVec, N_DISCRETE, N_STATES};

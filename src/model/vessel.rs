@@ -8,7 +8,10 @@
 //!   centreline with the rudder behind it; the two propulsion circuits of the plant drive
 //!   that one shaft as a tandem pair (each motor carries half its torque), and the drive
 //!   and the generator sets are sized to the propulsion power at that point (the
-//!   hydrodynamics are what is validated; the electrical plant is a consistent load).
+//!   hydrodynamics are what is validated; the electrical plant is a consistent load);
+//! * 2 — the DP vessel of the Open Simulation Platform's dp-ship demo (OSOM: 107 m, 22 m, 5 m),
+//!   two azimuth pods and a bow tunnel thruster, the plant sized to the demo's thrust demand
+//!   (`vessel_dp.rs`).
 
 use super::plant::Params;
 use super::{hull, hull_model, mmg, ModelError, N_PROP};
@@ -39,7 +42,8 @@ pub fn preset(preset: i32) -> Result<Params, ModelError> {
     match preset {
         ARCTICABORG => Ok(Params::default()),
         KVLCC2 => Ok(kvlcc2()),
-        _ => Err(ModelError::BadParameter { name: "vessel.preset", value: f64::from(preset), reason: "must be 0 (Arcticaborg) or 1 (KVLCC2)" }),
+        super::vessel_dp::DP_VESSEL => Ok(super::vessel_dp::dp_vessel()),
+        _ => Err(ModelError::BadParameter { name: "vessel.preset", value: f64::from(preset), reason: "must be 0 (Arcticaborg), 1 (KVLCC2) or 2 (DP vessel)" }),
     }
 }
 
@@ -121,11 +125,11 @@ mod tests {
 
     #[test]
     fn presets_build_plants_and_an_unknown_one_is_refused() {
-        for k in [ARCTICABORG, KVLCC2] {
+        for k in [ARCTICABORG, KVLCC2, super::super::vessel_dp::DP_VESSEL] {
             let p = preset(k).expect("preset");
             Plant::new(p).expect("plant");
         }
-        assert!(preset(2).is_err());
+        assert!(preset(3).is_err());
         assert_eq!(preset(0).unwrap(), Params::default());
     }
 
