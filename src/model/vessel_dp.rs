@@ -21,8 +21,10 @@
 //! * **generator sets**: two; the move's peak electrical demand `P_peak = N_PROP P_shaft(T_move)
 //!   / η_drive + P_hotel` (bollard law, [`T_MOVE_N`] per pod, [`ETA_DRIVE`]) is carried by one
 //!   set only up to [`ONE_SET_SHARE`]: `P_limit · P_set = ONE_SET_SHARE · P_peak`. So the move's
-//!   peak needs both sets (with one set the PMS must limit the thrusters), and two sets carry
-//!   it with `2 · ONE_SET_SHARE − 1` to spare;
+//!   peak needs both sets (with one set the PMS must limit the thrusters), two sets carry it
+//!   with `2 · ONE_SET_SHARE − 1` to spare, and one set still carries the station keeping
+//!   ([`T_HOLD_N`] per pod, 0.86 of the peak), so that after a set trips the vessel can
+//!   recover its position once the move is over;
 //! * hotel load [`HOTEL_SHARE`] of the propulsion power, power factor 0.8.
 
 use super::plant::Params;
@@ -50,14 +52,18 @@ pub const X_BOW_M: f64 = 45.0;
 /// Largest thrust ThMPC commanded of one main thruster in the ideal demo (N): 20 766 N
 /// (F1c; F2c 20 753 N), during the first minute, when the vessel is caught from the current.
 pub const T_CMD_PEAK_N: f64 = 20.8e3;
-/// Largest thrust commanded of one main thruster during the move (t = 200 … 600 s) (N).
-pub const T_MOVE_N: f64 = 15.1e3;
+/// Largest thrust commanded of one main thruster during the move (t = 200 … 600 s) (N):
+/// 16 070 N (F1c; F2c 16 052 N), sampled every 0.2 s.
+pub const T_MOVE_N: f64 = 16.1e3;
+/// Mean thrust commanded of one main thruster while holding station before the move
+/// (t = 100 … 200 s) (N): 13 979 N (F1c; F2c 13 966 N).
+pub const T_HOLD_N: f64 = 14.0e3;
 /// Pod rating over the peak command (1).
 pub const POD_MARGIN: f64 = 1.5;
 /// Bow thruster power share (1).
 pub const K_TR: f64 = 0.2;
 /// Share of the move's peak demand one set carries at the PMS limit (1).
-pub const ONE_SET_SHARE: f64 = 0.8;
+pub const ONE_SET_SHARE: f64 = 0.9;
 /// Motor and converter efficiency assumed for the set sizing (1).
 pub const ETA_DRIVE: f64 = 0.94;
 /// Hotel load over the propulsion power (1).
@@ -132,10 +138,16 @@ pub fn dp_vessel() -> Params {
     p
 }
 
-/// The move's peak electrical demand (W) of the sizing rule, for `p` = [`dp_vessel`].
-pub fn peak_demand_w(p: &Params) -> f64 {
+/// The electrical demand (W) of the sizing rule with thrust `t_n` (N) of each pod, for `p` =
+/// [`dp_vessel`]: [`peak_demand_w`] at [`T_MOVE_N`], the station keeping at [`T_HOLD_N`].
+pub fn demand_w(p: &Params, t_n: f64) -> f64 {
     let t_r = POD_MARGIN * T_CMD_PEAK_N;
-    N_PROP as f64 * bollard_shaft_power(&p.propeller, p.prop_motor.p_rated_w, t_r, T_MOVE_N) / ETA_DRIVE + p.plant.p_hotel_w
+    N_PROP as f64 * bollard_shaft_power(&p.propeller, p.prop_motor.p_rated_w, t_r, t_n) / ETA_DRIVE + p.plant.p_hotel_w
+}
+
+/// The move's peak electrical demand (W) of the sizing rule.
+pub fn peak_demand_w(p: &Params) -> f64 {
+    demand_w(p, T_MOVE_N)
 }
 
 #[cfg(test)]
@@ -160,16 +172,18 @@ mod tests {
     }
 
     #[test]
-    fn the_move_needs_both_sets_and_the_bow_thruster_starts_only_with_two() {
+    fn the_move_needs_both_sets_one_holds_station_and_the_bow_thruster_starts_only_with_two() {
         let p = dp_vessel();
         let cap1 = p.pms.p_limit * p.genset.p_engine_w;
         let peak = peak_demand_w(&p);
+        let hold = demand_w(&p, T_HOLD_N);
         assert!(peak > cap1, "one set must not carry the move's peak: {peak} vs {cap1}");
         assert!(peak < 2.0 * cap1, "two sets carry it: {peak} vs {}", 2.0 * cap1);
+        assert!(hold < cap1, "one set holds station: {hold} vs {cap1}");
         let need = crate::model::pms::start_power_needed(&p.pms, K_TR * N_PROP as f64 * p.prop_motor.p_rated_w);
-        // two sets have room for the start even at the move's peak; one set not even with the pods idle
+        // two sets have room for the start even at the move's peak; one set holding station not
         assert!(2.0 * cap1 - peak >= need, "{} < {need}", 2.0 * cap1 - peak);
-        assert!(cap1 - p.plant.p_hotel_w < need, "{} >= {need}", cap1 - p.plant.p_hotel_w);
+        assert!(cap1 - hold < need, "{} >= {need}", cap1 - hold);
     }
 
     #[test]

@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""The OSP dp-ship demo (examples/osp/dp-ship/) in libcosim: the ideal-thruster demo as it
+ships, and the same DP system with ElectricShip as the vessel's power and propulsion plant.
+
+Scenario (both runs, 600 s by default): station keeping at the origin against OSOM's current and
+waves, then at t = 200 s the reference generator's north way-point becomes 5 m, to be reached
+at t = 300 s (the 5 m move north); the rest is station keeping at the new point.
+
+Runs (each prints its figures; --json prints one JSON object instead):
+  ideal      the demo's own system (SystemStructure.ssd = its OspSystemStructure.xml): ThMPC's
+             commanded forces are OSOM's forces
+  electric   ElectricShip in the loop (SystemStructure_ElectricShip.ssd): ThMPC's commands go
+             to ElectricShip (vessel.preset = 2, hull.external, plant.thrust_control), its
+             delivered thrusts and actual azimuths to OSOM, its delivered forces to the observer
+  trip       electric, and generator set 2 trips at --trip-time (genset[2].trip_cmd), PMS on
+  trip-nopms the same trip with the power management out of service (pms.enabled = false)
+  bow-start  electric with one set on the bus (plant.n_online = 1): a bow-thruster start is
+             requested at 20 s (bowThruster.gamma_set = 1 with the pitch at 0): the PMS blocks it
+             and starts the standby set; the start is released when that set is on the bus
+
+Figures: position error |(north, east) - reference| (RMS and largest), commanded vs delivered
+thrust per thruster, and energy: for ElectricShip the electrical energy the sets delivered
+(integral of genset[1].P + genset[2].P); for both, the ideal-propeller (actuator-disc, bollard)
+power of the delivered thrusts, P = |T|^1.5 / sqrt(2 rho A) with OSOM's disc areas (12 m^2
+main, 3.14 m^2 tunnel), integrated. Writes out/dp-ship/dp_<run>.csv and dp_demo.png.
+
+Usage: scripts/dp-demo [--runs ideal,electric,trip,trip-nopms,bow-start] [--duration 600]
+                       [--trip-time 230] [--out out/dp-ship] [--json]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import venv_python  # noqa: E402
+
+venv_python.help_first(__doc__)
+venv_python.ensure()
+
+import numpy as np  # noqa: E402
+
+import dp_cosim as d  # noqa: E402
+
+RUNS = ("ideal", "electric", "trip", "trip-nopms", "bow-start")
+CMD = ["ta.F1c", "ta.F2c", "ta.F3c"]
+DELIVERED = ["ship.propulsion[1].thrust", "ship.propulsion[2].thrust", "ship.bowThruster.side_force"]
+
+
+def run_one(kind: str, sc: d.Scenario, trip_time: float) -> dict:
+    if kind == "ideal":
+        return d.ideal_system().run(sc, d.RECORD)
+    params: dict = {}
+    events = list(sc.events)
+    if kind in ("trip", "trip-nopms"):
+        events.append((trip_time, "ship", "genset[2].trip_cmd", True))
+        if kind == "trip-nopms":
+            params["pms.enabled"] = False
+    s = d.electric_system(params)
+    if kind == "bow-start":
+        s.ex.integer_initial_value(s.idx["ship"], s.vr["ship"]["plant.n_online"], 1)
+        events.append((20.0, "ship", "bowThruster.gamma_set", 1.0))
+    sc2 = d.Scenario(sc.t_end, sc.t_move, sc.x_wp, sc.t_reach, events)
+    return s.run(sc2, {**d.RECORD, "ship": d.ES_RECORD}, record_bool={"ship": d.ES_BOOL})
+
+
+def thrust_figures(r: dict, delivered: list[str]) -> dict:
+    out = {}
+    for k, (c, dl) in enumerate(zip(CMD, delivered), start=1):
+        cmd, dv = r[c], r[dl]
+        out[f"T{k}"] = {"cmd_mean_kN": float(np.mean(np.abs(cmd))) / 1e3, "del_mean_kN": float(np.mean(np.abs(dv))) / 1e3,
+                        "cmd_max_kN": float(np.max(np.abs(cmd))) / 1e3, "del_max_kN": float(np.max(np.abs(dv))) / 1e3,
+                        "rms_diff_kN": float(np.sqrt(np.mean((cmd - dv) ** 2))) / 1e3,
+                        "max_shortfall_kN": float(np.max(np.abs(cmd) - np.abs(dv))) / 1e3}
+    return out
+
+
+def figures(kind: str, r: dict, trip_time: float, base: dict | None) -> dict:
+    f = {"run": kind, "t_end_s": float(r["t"][-1]), "tracking": d.tracking(r),
+         "tracking_move": d.tracking(r, t_from=200.0)}
+    delivered = CMD if kind == "ideal" else DELIVERED
+    f["thrust"] = thrust_figures(r, delivered)
+    f["ideal_propeller_energy_kWh"] = d.ideal_energy(r, delivered) / 3.6e6
+    if kind != "ideal":
+        p = r["ship.genset[1].P"] + r["ship.genset[2].P"]
+        f["set_energy_kWh"] = float(np.trapezoid(p, r["t"])) / 3.6e6
+        f["set_power_max_kW"] = float(np.max(p)) / 1e3
+        f["bus_f_Hz"] = [float(np.min(r["ship.bus.f"])), float(np.max(r["ship.bus.f"]))]
+        f["bus_U_pu"] = [float(np.min(r["ship.bus.U_pu"])), float(np.max(r["ship.bus.U_pu"]))]
+        f["blackout"] = bool(np.any(r["ship.pms.blackout"] > 0.5))
+        f["pms_limiting_s"] = float(np.sum(r["ship.pms.limiting"] > 0.5) * (r["t"][1] - r["t"][0]))
+    if kind in ("trip", "trip-nopms"):
+        f["fault"] = fault_figures(r, trip_time, base)
+    if kind == "bow-start":
+        f["bow_start"] = bow_start_figures(r)
+    return f
+
+
+def position_error(r: dict) -> np.ndarray:
+    return np.hypot(r["osom.q[1]"] - r["ref.x_ref"], r["osom.q[2]"] - r["ref.y_ref"])
+
+
+def fault_figures(r: dict, t_trip: float, base: dict | None) -> dict:
+    """Excursion: the largest position error from the trip on. Recovery: from the trip until the
+    error is back within the no-fault run's largest error over the same span (+ 0.1 m) and
+    stays there to the end; None if it does not."""
+    e = position_error(r)
+    after = r["t"] >= t_trip
+    bound = 0.1 + (float(np.max(position_error(base)[after])) if base is not None else 0.5)
+    out = {"t_trip_s": t_trip, "excursion_m": float(np.max(e[after])), "recovery_bound_m": bound}
+    outside = np.nonzero(after & (e > bound))[0]
+    if len(outside) == 0:
+        out["recovery_s"] = 0.0
+    elif outside[-1] == len(e) - 1:
+        out["recovery_s"] = None
+    else:
+        out["recovery_s"] = float(r["t"][outside[-1] + 1] - t_trip)
+    return out
+
+
+def bow_start_figures(r: dict) -> dict:
+    t = r["t"]
+    blocked = r["ship.bowThruster.start_blocked"] > 0.5
+    on2 = r["ship.genset[2].online"] > 0.5
+    started = r["ship.bowThruster.gamma"] > 0.5
+    first = lambda m: float(t[np.argmax(m)]) if np.any(m) else None  # noqa: E731
+    return {"blocked_from_s": first(blocked), "set2_online_s": first(on2), "released_s": first(started & (t > 20.0)),
+            "blocked_s": float(np.sum(blocked) * (t[1] - t[0]))}
+
+
+def write_csv(path: str, r: dict) -> None:
+    cols = list(r)
+    np.savetxt(path, np.column_stack([r[c] for c in cols]), delimiter=",", header=",".join(cols), comments="")
+
+
+def read_csv(path: str) -> dict:
+    a = np.genfromtxt(path, delimiter=",", names=True, deletechars="")
+    return {n: np.asarray(a[n]) for n in a.dtype.names}
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--runs", default="ideal,electric,trip,trip-nopms,bow-start")
+    ap.add_argument("--duration", type=float, default=600.0)
+    ap.add_argument("--trip-time", type=float, default=230.0)
+    ap.add_argument("--out", default=os.path.join(d.REPO, "out", "dp-ship"))
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--reuse", action="store_true", help="read the runs from <out>/dp_<run>.csv when present (figures and plot only)")
+    a = ap.parse_args(argv)
+    runs = [k for k in a.runs.split(",") if k]
+    bad = [k for k in runs if k not in RUNS]
+    if bad:
+        ap.error(f"unknown run(s) {bad}; choose from {RUNS}")
+    os.makedirs(a.out, exist_ok=True)
+    d.write_systems()
+    sc = d.Scenario(t_end=a.duration)
+    results, figs = {}, {}
+    for k in runs:
+        csv = os.path.join(a.out, f"dp_{k}.csv")
+        if a.reuse and os.path.isfile(csv):
+            results[k] = read_csv(csv)
+        else:
+            results[k] = run_one(k, sc, a.trip_time)
+            write_csv(csv, results[k])
+        figs[k] = figures(k, results[k], a.trip_time, results.get("electric"))
+        if not a.json:
+            print(json.dumps(figs[k], indent=1))
+    if len(results) > 0:
+        import dp_plot
+        dp_plot.plot(results, figs, os.path.join(a.out, "dp_demo.png"))
+    if a.json:
+        print(json.dumps(figs))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
