@@ -65,7 +65,9 @@ ES_FMU = os.path.join(REPO, "target", "fmu", "ElectricShip.fmu")
 ELECTRIC_SSD = os.path.join(DEMO, "SystemStructure_ElectricShip.ssd")
 # ElectricShip's parameters in the loop: the DP vessel, no hull of its own, the observer's
 # velocities are earth-frame rates (the demo's README: v_hat = d/dt y_hat), thrust set-points
-ES_PARAMS = {"vessel.preset": 2, "hull.external": True, "vessel.velocity_frame": 1, "plant.thrust_control": True}
+# (and the bow thruster running from the start: its soft starter commanded on)
+ES_PARAMS = {"vessel.preset": 2, "hull.external": True, "vessel.velocity_frame": 1, "plant.thrust_control": True,
+             "bowThruster.gamma_set": 1.0}
 ES_RECORD = ["propulsion[1].thrust", "propulsion[2].thrust", "bowThruster.side_force", "propulsion[1].azimuth",
              "propulsion[2].azimuth", "propulsion[1].thrust_available", "propulsion[2].thrust_available",
              "bowThruster.thrust_available", "actuators.F_north", "actuators.F_east", "actuators.N",

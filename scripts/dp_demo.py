@@ -59,10 +59,12 @@ def run_one(kind: str, sc: d.Scenario, trip_time: float) -> dict:
         events.append((trip_time, "ship", "genset[2].trip_cmd", True))
         if kind == "trip-nopms":
             params["pms.enabled"] = False
+    if kind == "bow-start":
+        params["bowThruster.gamma_set"] = 0.0
+        events.append((20.0, "ship", "bowThruster.gamma_set", 1.0))
     s = d.electric_system(params)
     if kind == "bow-start":
-        s.ex.integer_initial_value(s.idx["ship"], s.vr["ship"]["plant.n_online"], 1)
-        events.append((20.0, "ship", "bowThruster.gamma_set", 1.0))
+        s.init_int("ship", "plant.n_online", 1)
     sc2 = d.Scenario(sc.t_end, sc.t_move, sc.x_wp, sc.t_reach, events)
     return s.run(sc2, {**d.RECORD, "ship": d.ES_RECORD}, record_bool={"ship": d.ES_BOOL})
 
@@ -87,6 +89,8 @@ def figures(kind: str, r: dict, trip_time: float, base: dict | None) -> dict:
     if kind != "ideal":
         p = r["ship.genset[1].P"] + r["ship.genset[2].P"]
         f["set_energy_kWh"] = float(np.trapezoid(p, r["t"])) / 3.6e6
+        p_th = r["ship.propulsion[1].P_in"] + r["ship.propulsion[2].P_in"] + r["ship.bowThruster.P_in"]
+        f["thruster_energy_kWh"] = float(np.trapezoid(p_th, r["t"])) / 3.6e6
         f["set_power_max_kW"] = float(np.max(p)) / 1e3
         f["bus_f_Hz"] = [float(np.min(r["ship.bus.f"])), float(np.max(r["ship.bus.f"]))]
         f["bus_U_pu"] = [float(np.min(r["ship.bus.U_pu"])), float(np.max(r["ship.bus.U_pu"]))]

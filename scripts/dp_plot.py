@@ -48,22 +48,27 @@ def plot(results: dict, figs: dict, path: str) -> None:
         r = results[k]
         a.plot(r["t"], r["ship.bus.f"], color=COLORS[k], lw=1, label=f"{k}: f")
     a.set(xlabel="t (s)", ylabel="bus frequency (Hz)", title="Bus frequency")
-    a.legend(fontsize=7, loc="lower left")
+    if es:
+        a.legend(fontsize=7, loc="lower left")
     a = ax[3, 0]
     for k in es:
         r = results[k]
         a.plot(r["t"], r["ship.bus.U_pu"], color=COLORS[k], lw=1, label=k)
     a.set(xlabel="t (s)", ylabel="bus voltage (pu)", title="Bus voltage")
-    a.legend(fontsize=7, loc="lower left")
+    if es:
+        a.legend(fontsize=7, loc="lower left")
     a = ax[3, 1]
     for k in es:
         r = results[k]
         a.plot(r["t"], r["ship.genset[1].P"] / 1e3, color=COLORS[k], lw=1, label=f"{k}: set 1")
         a.plot(r["t"], r["ship.genset[2].P"] / 1e3, color=COLORS[k], lw=1, ls=":", label=f"{k}: set 2")
     a.set(xlabel="t (s)", ylabel="P (kW)", title="Generator set loading")
-    a.legend(fontsize=7, ncol=2, loc="upper left")
+    if es:
+        a.legend(fontsize=7, ncol=2, loc="upper left")
     for a in ax.flat:
         a.grid(alpha=0.3)
+        if not a.lines:
+            a.text(0.5, 0.5, "(ElectricShip runs only)", ha="center", va="center", transform=a.transAxes)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
