@@ -100,8 +100,7 @@ pub fn bollard_shaft_power(p: &propeller::Params, p_m: f64, t_r: f64, t_n: f64) 
 
 /// The DP vessel's parameters (module doc).
 pub fn dp_vessel() -> Params {
-    let mut p = Params::default();
-    p.vessel_preset = DP_VESSEL;
+    let mut p = Params { vessel_preset: DP_VESSEL, ..Params::default() };
     let eta_d = p.ship.eta_d;
     // pods: rated so that the bollard thrust at rated torque is POD_MARGIN × the peak command
     let t_r = POD_MARGIN * T_CMD_PEAK_N;
