@@ -65,9 +65,8 @@ ES_FMU = os.path.join(REPO, "target", "fmu", "ElectricShip.fmu")
 ELECTRIC_SSD = os.path.join(DEMO, "SystemStructure_ElectricShip.ssd")
 # ElectricShip's parameters in the loop: the DP vessel, no hull of its own, the observer's
 # velocities are earth-frame rates (the demo's README: v_hat = d/dt y_hat), thrust set-points
-# (and the bow thruster running from the start: its soft starter commanded on)
-ES_PARAMS = {"vessel.preset": 2, "hull.external": True, "vessel.velocity_frame": 1, "plant.thrust_control": True,
-             "bowThruster.gamma_set": 1.0}
+# (with thrust control a non-zero bowThruster.thrust_set starts the bow thruster's motor)
+ES_PARAMS = {"vessel.preset": 2, "hull.external": True, "vessel.velocity_frame": 1, "plant.thrust_control": True}
 ES_RECORD = ["propulsion[1].thrust", "propulsion[2].thrust", "bowThruster.side_force", "propulsion[1].azimuth",
              "propulsion[2].azimuth", "propulsion[1].thrust_available", "propulsion[2].thrust_available",
              "bowThruster.thrust_available", "actuators.F_north", "actuators.F_east", "actuators.N",
@@ -214,11 +213,18 @@ def ideal_system() -> System:
     return System(IDEAL_SSD)
 
 
-def electric_system(params: dict | None = None) -> System:
-    """The demo with ElectricShip in the loop, ES_PARAMS updated by `params`."""
-    if not os.path.isfile(ES_FMU):
-        raise FileNotFoundError(f"{ES_FMU}: build it first (scripts/build-fmu)")
-    s = System(ELECTRIC_SSD)
+def electric_system(params: dict | None = None, fmu: str | None = None) -> System:
+    """The demo with ElectricShip in the loop, ES_PARAMS updated by `params`; `fmu`: another
+    ElectricShip.fmu than target/fmu's (a system structure with absolute paths is written
+    beside it)."""
+    ssd = ELECTRIC_SSD
+    if fmu is not None and os.path.abspath(fmu) != ES_FMU:
+        ssd = os.path.join(os.path.dirname(os.path.abspath(fmu)), "dp-ship_ElectricShip.ssd")
+        write_ssd(ssd, {**{k: os.path.join(DEMO, v) for k, v in FMUS.items()}, "ship": os.path.abspath(fmu)},
+                  CONTROL + ELECTRIC)
+    if not os.path.isfile(fmu or ES_FMU):
+        raise FileNotFoundError(f"{fmu or ES_FMU}: build it first (scripts/build-fmu)")
+    s = System(ssd)
     # the preset first (its rule keeps the other values whatever the order, preset.rs)
     for name, v in {**ES_PARAMS, **(params or {})}.items():
         if isinstance(v, bool):

@@ -14,8 +14,8 @@ Runs (each prints its figures; --json prints one JSON object instead):
              delivered thrusts and actual azimuths to OSOM, its delivered forces to the observer
   trip       electric, and generator set 2 trips at --trip-time (genset[2].trip_cmd), PMS on
   trip-nopms the same trip with the power management out of service (pms.enabled = false)
-  bow-start  electric with one set on the bus (plant.n_online = 1): a bow-thruster start is
-             requested at 20 s (bowThruster.gamma_set = 1 with the pitch at 0): the PMS blocks it
+  bow-start  electric with one set on the bus at the start (plant.n_online = 1): ThMPC's first
+             non-zero bow-thruster command requests its start (thrust control); the PMS blocks it
              and starts the standby set; the start is released when that set is on the bus
 
 Figures: position error |(north, east) - reference| (RMS and largest), commanded vs delivered
@@ -59,9 +59,6 @@ def run_one(kind: str, sc: d.Scenario, trip_time: float) -> dict:
         events.append((trip_time, "ship", "genset[2].trip_cmd", True))
         if kind == "trip-nopms":
             params["pms.enabled"] = False
-    if kind == "bow-start":
-        params["bowThruster.gamma_set"] = 0.0
-        events.append((20.0, "ship", "bowThruster.gamma_set", 1.0))
     s = d.electric_system(params)
     if kind == "bow-start":
         s.init_int("ship", "plant.n_online", 1)
@@ -126,13 +123,17 @@ def fault_figures(r: dict, t_trip: float, base: dict | None) -> dict:
 
 
 def bow_start_figures(r: dict) -> dict:
+    """When the start was blocked, when the standby set came on the bus, when the block was lifted
+    (the first sample after the first blocked one that is not blocked) and when the soft starter
+    had reached half voltage."""
     t = r["t"]
     blocked = r["ship.bowThruster.start_blocked"] > 0.5
     on2 = r["ship.genset[2].online"] > 0.5
-    started = r["ship.bowThruster.gamma"] > 0.5
     first = lambda m: float(t[np.argmax(m)]) if np.any(m) else None  # noqa: E731
-    return {"blocked_from_s": first(blocked), "set2_online_s": first(on2), "released_s": first(started & (t > 20.0)),
-            "blocked_s": float(np.sum(blocked) * (t[1] - t[0]))}
+    t_b = first(blocked)
+    lifted = first(~blocked & (t > t_b)) if t_b is not None else None
+    return {"blocked_from_s": t_b, "set2_online_s": first(on2), "released_s": lifted,
+            "gamma_half_s": first(r["ship.bowThruster.gamma"] > 0.5), "blocked_s": float(np.sum(blocked) * (t[1] - t[0]))}
 
 
 def write_csv(path: str, r: dict) -> None:
