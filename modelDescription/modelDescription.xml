@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{a2d9d33e-ba97-88ef-8d8b-ebc310fb216b}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{0e4f4878-d572-80be-863e-1a39d8b1dd6c}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -143,6 +143,18 @@
     </ScalarVariable>
     <ScalarVariable name="vessel.psi" valueReference="173" description="External hull: the vessel&apos;s heading (0 = north, + clockwise, may be unwrapped): rotates vessel.u, vessel.v when vessel.velocity_frame = 1 and the forces into actuators.F_north, F_east" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" min="-6283.185307179586" max="6283.185307179586" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].thrust_set" valueReference="180" description="Thrust set-point of pod 1 (useful thrust, N, + ahead along the pod&apos;s azimuth), used when plant.thrust_control; beyond the rated bollard thrust (astern: its astern value) it is clamped to it with a warning (docs/model.md section 12a)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].thrust_set" valueReference="181" description="Thrust set-point of pod 2 (useful thrust, N, + ahead along the pod&apos;s azimuth), used when plant.thrust_control; beyond the rated bollard thrust (astern: its astern value) it is clamped to it with a warning (docs/model.md section 12a)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.thrust_set" valueReference="182" description="Thrust set-point of the bow thruster (thrust T_Th, N, + to starboard), used when plant.thrust_control: non-zero starts the motor, the pitch follows; beyond the rated thrust (full pitch at rated speed) it is clamped to it with a warning" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.thrust_set" valueReference="183" description="Thrust set-point of the stern thruster (thrust T_Th, N, + to starboard), used when plant.thrust_control: non-zero starts the motor, the pitch follows; beyond the rated thrust (full pitch at rated speed) it is clamped to it with a warning" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ship.x" valueReference="1000" description="Position of G, earth frame, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -666,6 +678,18 @@
     <ScalarVariable name="sternThruster.x_attack" valueReference="1831" description="Stern thruster: point of attack of sternThruster.side_force, body x from G (+ forward), as bowThruster.x_attack" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="propulsion[1].thrust_available" valueReference="1900" description="Pod 1: useful thrust the drive can deliver now in the set-point&apos;s direction (N, &gt;= 0), within the motor&apos;s torque (converter.I_lim) and power (converter.P_lim), the PMS&apos;s spare power and at the present advance; 0 on a dead bus or a tripped converter; 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].thrust_available" valueReference="1901" description="Pod 2: useful thrust the drive can deliver now in the set-point&apos;s direction (N, &gt;= 0), within the motor&apos;s torque (converter.I_lim) and power (converter.P_lim), the PMS&apos;s spare power and at the present advance; 0 on a dead bus or a tripped converter; 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.thrust_available" valueReference="1902" description="Bow thruster: thrust T_Th it can deliver now (N, &gt;= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus); 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.thrust_available" valueReference="1903" description="Stern thruster: thrust T_Th it can deliver now (N, &gt;= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus, not fitted); 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
     <ScalarVariable name="ship.L" valueReference="10000" description="Length between perpendiculars L (length base)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="65.1"/>
     </ScalarVariable>
@@ -707,6 +731,9 @@
     </ScalarVariable>
     <ScalarVariable name="plant.thr_T_mech" valueReference="10106" description="Mechanical time constant of a thruster drive J ω_r²/P_r (s), kept when K_TR rescales the thruster" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="plant.thrust_control" valueReference="10107" description="Thrust control (docs/model.md section 12a): the pods take propulsion[j].thrust_set (N) through a shaft-speed controller and the tunnel thrusters bowThruster/sternThruster.thrust_set (N) through a pitch controller, instead of alpha_set, gamma_set and pitch_set; false (default) = the frequency and pitch set-points" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="grid.external" valueReference="10200" description="true: the generator sets are out and the bus is supplied from outside (grid.U_pu, grid.f_pu)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
@@ -1548,6 +1575,18 @@
     <ScalarVariable name="maneuver.zigzag_by_rudder" valueReference="15901" description="The zig-zag (maneuver.kind = 1) commands the rudder, not the pods: true when the hull model carries its own rudder (hull.model = 1 with mmg.A_R &gt; 0, e.g. vessel.preset = 1 KVLCC2)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <ScalarVariable name="propulsion.thrust_rated" valueReference="16000" description="Rated ahead thrust of a pod (useful thrust, N): the bollard thrust at the speed converter.P_lim and converter.I_lim allow; propulsion[j].thrust_set is clamped to it (docs/model.md section 12a)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion.thrust_rated_astern" valueReference="16001" description="Rated astern thrust of a pod (magnitude, N): propulsion[j].thrust_set is clamped to minus it" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.thrust_rated" valueReference="16002" description="Rated thrust T_Th of the bow thruster (N): full pitch at rated speed, at rest; bowThruster.thrust_set is clamped to +- it" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.thrust_rated" valueReference="16003" description="Rated thrust T_Th of the stern thruster (N; 0 = none fitted): sternThruster.thrust_set is clamped to +- it" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.rtol" valueReference="19000" description="Runge-Kutta-Merson relative tolerance (fmi2SetupExperiment&apos;s tolerance overrides it when defined)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="1e-6"/>
     </ScalarVariable>
@@ -1578,10 +1617,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -1752,14 +1787,18 @@
       <Unknown index="192"/>
       <Unknown index="193"/>
       <Unknown index="194"/>
-      <Unknown index="487"/>
-      <Unknown index="488"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -1930,17 +1969,16 @@
       <Unknown index="192"/>
       <Unknown index="193"/>
       <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
       <Unknown index="197"/>
-      <Unknown index="377"/>
-      <Unknown index="449"/>
-      <Unknown index="450"/>
-      <Unknown index="451"/>
-      <Unknown index="452"/>
-      <Unknown index="453"/>
-      <Unknown index="454"/>
-      <Unknown index="455"/>
-      <Unknown index="456"/>
-      <Unknown index="457"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="205"/>
+      <Unknown index="386"/>
       <Unknown index="458"/>
       <Unknown index="459"/>
       <Unknown index="460"/>
@@ -1972,6 +2010,19 @@
       <Unknown index="486"/>
       <Unknown index="487"/>
       <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
