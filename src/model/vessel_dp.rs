@@ -19,11 +19,12 @@
 //! * **bow tunnel thruster**: power share K_TR = [`K_TR`] of the propulsion power (ThMPC asks
 //!   almost nothing of it in this demo: < 0.3 kN), at x = +45/107 L;
 //! * **generator sets**: two; the move's peak electrical demand `P_peak = N_PROP P_shaft(T_move)
-//!   / η_drive + P_hotel` (bollard law, [`T_MOVE_N`] per pod, [`ETA_DRIVE`]) is carried by one
+//!   / η_drive + P_hotel + P_bow,idle` (bollard law, [`T_MOVE_N`] per pod, [`ETA_DRIVE`], the bow
+//!   thruster running idle, [`BOW_IDLE_SHARE`]) is carried by one
 //!   set only up to [`ONE_SET_SHARE`]: `P_limit · P_set = ONE_SET_SHARE · P_peak`. So the move's
 //!   peak needs both sets (with one set the PMS must limit the thrusters), two sets carry it
 //!   with `2 · ONE_SET_SHARE − 1` to spare, and one set still carries the station keeping
-//!   ([`T_HOLD_N`] per pod, 0.86 of the peak), so that after a set trips the vessel can
+//!   ([`T_HOLD_N`] per pod, 0.865 of the peak), so that after a set trips the vessel can
 //!   recover its position once the move is over;
 //! * hotel load [`HOTEL_SHARE`] of the propulsion power, power factor 0.8.
 
@@ -63,9 +64,13 @@ pub const POD_MARGIN: f64 = 1.5;
 /// Bow thruster power share (1).
 pub const K_TR: f64 = 0.2;
 /// Share of the move's peak demand one set carries at the PMS limit (1).
-pub const ONE_SET_SHARE: f64 = 0.9;
-/// Motor and converter efficiency assumed for the set sizing (1).
-pub const ETA_DRIVE: f64 = 0.94;
+pub const ONE_SET_SHARE: f64 = 0.93;
+/// Motor and converter efficiency of the set sizing (1): 0.953 measured in the coupled run
+/// (pod 1 at 11.7 kN: P_shaft 52.5 kW, P_in 55.1 kW).
+pub const ETA_DRIVE: f64 = 0.95;
+/// The bow thruster running idle (zero pitch) over its rating (1): 11.4 kW of 114 kW measured
+/// in the coupled run (blade drag k_Q0 and the motor's no-load losses).
+pub const BOW_IDLE_SHARE: f64 = 0.1;
 /// Hotel load over the propulsion power (1).
 pub const HOTEL_SHARE: f64 = 0.1;
 
@@ -123,8 +128,7 @@ pub fn dp_vessel() -> Params {
     // hotel load, then the sets (rated electrical power S cos φ = engine power, as the default)
     p.plant.p_hotel_w = HOTEL_SHARE * N_PROP as f64 * p_m;
     p.plant.q_hotel_var = 0.75 * p.plant.p_hotel_w;
-    let p_peak = N_PROP as f64 * bollard_shaft_power(&p.propeller, p_m, t_r, T_MOVE_N) / ETA_DRIVE + p.plant.p_hotel_w;
-    let p_set = ONE_SET_SHARE * p_peak / p.pms.p_limit;
+    let p_set = ONE_SET_SHARE * peak_demand_w(&p) / p.pms.p_limit;
     let g = &mut p.genset;
     let w0 = g.n_rated_rpm * std::f64::consts::PI / 30.0;
     let h_s = g.j_kg_m2 * w0 * w0 / (2.0 * g.s_gen_va);
@@ -141,7 +145,8 @@ pub fn dp_vessel() -> Params {
 /// [`dp_vessel`]: [`peak_demand_w`] at [`T_MOVE_N`], the station keeping at [`T_HOLD_N`].
 pub fn demand_w(p: &Params, t_n: f64) -> f64 {
     let t_r = POD_MARGIN * T_CMD_PEAK_N;
-    N_PROP as f64 * bollard_shaft_power(&p.propeller, p.prop_motor.p_rated_w, t_r, t_n) / ETA_DRIVE + p.plant.p_hotel_w
+    let bow_idle = BOW_IDLE_SHARE * p.plant.k_tr * N_PROP as f64 * p.prop_motor.p_rated_w;
+    N_PROP as f64 * bollard_shaft_power(&p.propeller, p.prop_motor.p_rated_w, t_r, t_n) / ETA_DRIVE + p.plant.p_hotel_w + bow_idle
 }
 
 /// The move's peak electrical demand (W) of the sizing rule.
