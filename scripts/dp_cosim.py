@@ -167,6 +167,25 @@ class System:
     def set_bool(self, slave: str, var: str, value: bool) -> None:
         self.man.slave_boolean_values(self.idx[slave], [self.vr[slave][var]], [bool(value)])
 
+    def set_int(self, slave: str, var: str, value: int) -> None:
+        self.man.slave_integer_values(self.idx[slave], [self.vr[slave][var]], [int(value)])
+
+    def release_real(self, slave: str, var: str) -> None:
+        """Ends an override of a real variable: a connected input follows its connection again."""
+        from libcosimpy.CosimEnums import CosimVariableType
+        self.man.reset_variables(self.idx[slave], CosimVariableType.REAL, [self.vr[slave][var]])
+
+    def apply(self, slave: str, var: str, value) -> None:
+        """An event's override: bool, int or float by the value's type; None ends the override."""
+        if value is None:
+            self.release_real(slave, var)
+        elif isinstance(value, bool):
+            self.set_bool(slave, var, value)
+        elif isinstance(value, int):
+            self.set_int(slave, var, value)
+        else:
+            self.set_real(slave, var, value)
+
     def reals(self, slave: str, names: list[str]) -> list[float]:
         return list(self.obs.last_real_values(self.idx[slave], [self.vr[slave][n] for n in names]))
 
@@ -185,7 +204,7 @@ class System:
         for k in range(1, round(sc.t_end / sample) + 1):
             while events and events[0][0] <= t + 1e-9:
                 _, s, var, val = events.pop(0)
-                (self.set_bool if isinstance(val, bool) else self.set_real)(s, var, val)
+                self.apply(s, var, val)
             if not self.ex.simulate_until(target_time=round(k * sample * NS)):
                 raise RuntimeError(f"libcosim stopped at t = {t:.2f} s")
             t = k * sample

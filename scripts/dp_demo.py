@@ -12,11 +12,13 @@ Runs (each prints its figures; --json prints one JSON object instead):
   electric   ElectricShip in the loop (SystemStructure_ElectricShip.ssd): ThMPC's commands go
              to ElectricShip (vessel.preset = 2, hull.external, plant.thrust_control), its
              delivered thrusts and actual azimuths to OSOM, its delivered forces to the observer
-  trip       electric, and generator set 2 trips at --trip-time (genset[2].trip_cmd), PMS on
+  trip       electric, and generator set 2 trips at --trip-time (genset[2].trip_cmd; default 215 s,
+             just before the move's largest demand, 240 kW at 217 s), PMS on
   trip-nopms the same trip with the power management out of service (pms.enabled = false)
-  bow-start  electric with one set on the bus at the start (plant.n_online = 1): ThMPC's first
-             non-zero bow-thruster command requests its start (thrust control); the PMS blocks it
-             and starts the standby set; the start is released when that set is on the bus
+  bow-start  electric without the bow thruster (its command held at 0) and set 2 taken off the
+             bus at 120 s (plant.n_online = 1, one set holding station); at 150 s ThMPC's command
+             reaches it and requests its start (thrust control): the PMS blocks it for want of
+             spare power and starts the standby set; the start goes ahead once that set is on
 
 Figures: position error |(north, east) - reference| (RMS and largest), commanded vs delivered
 thrust per thruster, and energy: for ElectricShip the electrical energy the sets delivered
@@ -25,7 +27,7 @@ power of the delivered thrusts, P = |T|^1.5 / sqrt(2 rho A) with OSOM's disc are
 main, 3.14 m^2 tunnel), integrated. Writes out/dp-ship/dp_<run>.csv and dp_demo.png.
 
 Usage: scripts/dp-demo [--runs ideal,electric,trip,trip-nopms,bow-start] [--duration 600]
-                       [--trip-time 230] [--out out/dp-ship] [--json]
+                       [--trip-time 215] [--out out/dp-ship] [--json]
 """
 from __future__ import annotations
 
@@ -45,6 +47,8 @@ import numpy as np  # noqa: E402
 
 import dp_cosim as d  # noqa: E402
 
+T_SET_OFF = 120.0  # bow-start: set 2 taken off the bus (plant.n_online 2 -> 1)
+T_BOW_REQUEST = 150.0  # bow-start: ThMPC's bow-thruster command reaches ElectricShip (start request)
 RUNS = ("ideal", "electric", "trip", "trip-nopms", "bow-start")
 CMD = ["ta.F1c", "ta.F2c", "ta.F3c"]
 DELIVERED = ["ship.propulsion[1].thrust", "ship.propulsion[2].thrust", "ship.bowThruster.side_force"]
@@ -59,9 +63,11 @@ def run_one(kind: str, sc: d.Scenario, trip_time: float) -> dict:
         events.append((trip_time, "ship", "genset[2].trip_cmd", True))
         if kind == "trip-nopms":
             params["pms.enabled"] = False
-    s = d.electric_system(params)
     if kind == "bow-start":
-        s.init_int("ship", "plant.n_online", 1)
+        # no bow thruster until T_BOW_REQUEST: its command held at 0 (a non-zero one starts it)
+        events += [(0.0, "ship", "bowThruster.thrust_set", 0.0), (T_SET_OFF, "ship", "plant.n_online", 1),
+                   (T_BOW_REQUEST, "ship", "bowThruster.thrust_set", None)]
+    s = d.electric_system(params)
     sc2 = d.Scenario(sc.t_end, sc.t_move, sc.x_wp, sc.t_reach, events)
     return s.run(sc2, {**d.RECORD, "ship": d.ES_RECORD}, record_bool={"ship": d.ES_BOOL})
 
@@ -91,6 +97,9 @@ def figures(kind: str, r: dict, trip_time: float, base: dict | None) -> dict:
         f["set_power_max_kW"] = float(np.max(p)) / 1e3
         f["bus_f_Hz"] = [float(np.min(r["ship.bus.f"])), float(np.max(r["ship.bus.f"]))]
         f["bus_U_pu"] = [float(np.min(r["ship.bus.U_pu"])), float(np.max(r["ship.bus.U_pu"]))]
+        late = r["t"] >= 20.0  # after the bow thruster's soft start (3 ... 10 s)
+        f["bus_f_Hz_from_20s"] = [float(np.min(r["ship.bus.f"][late])), float(np.max(r["ship.bus.f"][late]))]
+        f["bus_U_pu_from_20s"] = [float(np.min(r["ship.bus.U_pu"][late])), float(np.max(r["ship.bus.U_pu"][late]))]
         f["blackout"] = bool(np.any(r["ship.pms.blackout"] > 0.5))
         f["pms_limiting_s"] = float(np.sum(r["ship.pms.limiting"] > 0.5) * (r["t"][1] - r["t"][0]))
     if kind in ("trip", "trip-nopms"):
@@ -105,20 +114,33 @@ def position_error(r: dict) -> np.ndarray:
 
 
 def fault_figures(r: dict, t_trip: float, base: dict | None) -> dict:
-    """Excursion: the largest position error from the trip on. Recovery: from the trip until the
-    error is back within the no-fault run's largest error over the same span (+ 0.1 m) and
-    stays there to the end; None if it does not."""
-    e = position_error(r)
+    """The trip's effect, against the no-fault run `base` (same waves, same reference): the
+    excursion is the largest distance between the two tracks from the trip on; the recovery
+    time runs from the trip until that distance is back below 10 % of its largest value for
+    good (None: not by the end of the run). Also the largest position error from the trip on,
+    how long the PMS limited the thrusters and the largest thrust shortfall."""
     after = r["t"] >= t_trip
-    bound = 0.1 + (float(np.max(position_error(base)[after])) if base is not None else 0.5)
-    out = {"t_trip_s": t_trip, "excursion_m": float(np.max(e[after])), "recovery_bound_m": bound}
-    outside = np.nonzero(after & (e > bound))[0]
-    if len(outside) == 0:
-        out["recovery_s"] = 0.0
-    elif outside[-1] == len(e) - 1:
-        out["recovery_s"] = None
-    else:
-        out["recovery_s"] = float(r["t"][outside[-1] + 1] - t_trip)
+    out = {"t_trip_s": t_trip, "error_max_after_trip_m": float(np.max(position_error(r)[after]))}
+    if base is not None:
+        dev = np.hypot(r["osom.q[1]"] - base["osom.q[1]"], r["osom.q[2]"] - base["osom.q[2]"])
+        dev[~after] = 0.0
+        peak = float(np.max(dev))
+        out["excursion_m"] = peak
+        out["t_excursion_s"] = float(r["t"][np.argmax(dev)])
+        outside = np.nonzero(dev > 0.1 * peak)[0]
+        if peak == 0.0 or len(outside) == 0:
+            out["recovery_s"] = 0.0
+        elif outside[-1] == len(dev) - 1:
+            out["recovery_s"] = None
+        else:
+            out["recovery_s"] = float(r["t"][outside[-1] + 1] - t_trip)
+    lim = r["ship.pms.limiting"] > 0.5
+    out["pms_limiting_s"] = float(np.sum(lim & after) * (r["t"][1] - r["t"][0]))
+    short = np.maximum(np.abs(r["ta.F1c"]) - np.abs(r["ship.propulsion[1].thrust"]),
+                       np.abs(r["ta.F2c"]) - np.abs(r["ship.propulsion[2].thrust"]))
+    out["thrust_shortfall_max_kN"] = float(np.max(short[after])) / 1e3
+    out["sets_online_end"] = int(r["ship.genset[1].online"][-1] + r["ship.genset[2].online"][-1])
+    out["blackout_s"] = float(r["t"][np.argmax(r["ship.pms.blackout"] > 0.5)]) if np.any(r["ship.pms.blackout"] > 0.5) else None
     return out
 
 
@@ -132,7 +154,8 @@ def bow_start_figures(r: dict) -> dict:
     first = lambda m: float(t[np.argmax(m)]) if np.any(m) else None  # noqa: E731
     t_b = first(blocked)
     lifted = first(~blocked & (t > t_b)) if t_b is not None else None
-    return {"blocked_from_s": t_b, "set2_online_s": first(on2), "released_s": lifted,
+    return {"blocked_from_s": t_b, "set2_online_s": first(on2 & (t > T_BOW_REQUEST)), "released_s": lifted,
+            "spare_at_request_kW": float(r["ship.pms.spare_power"][np.searchsorted(t, T_BOW_REQUEST)]) / 1e3,
             "gamma_half_s": first(r["ship.bowThruster.gamma"] > 0.5), "blocked_s": float(np.sum(blocked) * (t[1] - t[0]))}
 
 
@@ -150,7 +173,7 @@ def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", default="ideal,electric,trip,trip-nopms,bow-start")
     ap.add_argument("--duration", type=float, default=600.0)
-    ap.add_argument("--trip-time", type=float, default=230.0)
+    ap.add_argument("--trip-time", type=float, default=215.0)
     ap.add_argument("--out", default=os.path.join(d.REPO, "out", "dp-ship"))
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--reuse", action="store_true", help="read the runs from <out>/dp_<run>.csv when present (figures and plot only)")
