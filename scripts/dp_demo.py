@@ -24,7 +24,8 @@ Figures: position error |(north, east) - reference| (RMS and largest), commanded
 thrust per thruster, and energy: for ElectricShip the electrical energy the sets delivered
 (integral of genset[1].P + genset[2].P); for both, the ideal-propeller (actuator-disc, bollard)
 power of the delivered thrusts, P = |T|^1.5 / sqrt(2 rho A) with OSOM's disc areas (12 m^2
-main, 3.14 m^2 tunnel), integrated. Writes out/dp-ship/dp_<run>.csv and dp_demo.png.
+main, 3.14 m^2 tunnel), integrated. Writes out/dp-ship/dp_<run>.csv, dp_demo.png (ideal and
+electric) and dp_faults.png (electric and the fault runs).
 
 Usage: scripts/dp-demo [--runs ideal,electric,trip,trip-nopms,bow-start] [--duration 600]
                        [--trip-time 215] [--out out/dp-ship] [--json]
@@ -49,6 +50,7 @@ import dp_cosim as d  # noqa: E402
 
 T_SET_OFF = 120.0  # bow-start: set 2 taken off the bus (plant.n_online 2 -> 1)
 T_BOW_REQUEST = 150.0  # bow-start: ThMPC's bow-thruster command reaches ElectricShip (start request)
+RECOVERED_M = 0.01  # a fault run has recovered when its track is back within 1 cm of the no-fault one
 RUNS = ("ideal", "electric", "trip", "trip-nopms", "bow-start")
 CMD = ["ta.F1c", "ta.F2c", "ta.F3c"]
 DELIVERED = ["ship.propulsion[1].thrust", "ship.propulsion[2].thrust", "ship.bowThruster.side_force"]
@@ -116,8 +118,8 @@ def position_error(r: dict) -> np.ndarray:
 def fault_figures(r: dict, t_trip: float, base: dict | None) -> dict:
     """The trip's effect, against the no-fault run `base` (same waves, same reference): the
     excursion is the largest distance between the two tracks from the trip on; the recovery
-    time runs from the trip until that distance is back below 10 % of its largest value for
-    good (None: not by the end of the run). Also the largest position error from the trip on,
+    time runs from the trip until that distance is back below RECOVERED_M or 10 % of its largest
+    value, whichever is larger, for good (None: not by the end of the run). Also the largest position error from the trip on,
     how long the PMS limited the thrusters and the largest thrust shortfall."""
     after = r["t"] >= t_trip
     out = {"t_trip_s": t_trip, "error_max_after_trip_m": float(np.max(position_error(r)[after]))}
@@ -127,7 +129,7 @@ def fault_figures(r: dict, t_trip: float, base: dict | None) -> dict:
         peak = float(np.max(dev))
         out["excursion_m"] = peak
         out["t_excursion_s"] = float(r["t"][np.argmax(dev)])
-        outside = np.nonzero(dev > 0.1 * peak)[0]
+        outside = np.nonzero(dev > max(RECOVERED_M, 0.1 * peak))[0]
         if peak == 0.0 or len(outside) == 0:
             out["recovery_s"] = 0.0
         elif outside[-1] == len(dev) - 1:
@@ -196,9 +198,13 @@ def main(argv: list[str]) -> int:
         figs[k] = figures(k, results[k], a.trip_time, results.get("electric"))
         if not a.json:
             print(json.dumps(figs[k], indent=1))
-    if len(results) > 0:
-        import dp_plot
-        dp_plot.plot(results, figs, os.path.join(a.out, "dp_demo.png"))
+    import dp_plot
+    main_runs = {k: results[k] for k in ("ideal", "electric") if k in results}
+    if main_runs:
+        dp_plot.plot(main_runs, figs, os.path.join(a.out, "dp_demo.png"))
+    fault_runs = {k: results[k] for k in ("electric", "trip", "trip-nopms", "bow-start") if k in results}
+    if len(fault_runs) > 1 or (fault_runs and "electric" not in fault_runs):
+        dp_plot.plot(fault_runs, figs, os.path.join(a.out, "dp_faults.png"))
     if a.json:
         print(json.dumps(figs))
     return 0

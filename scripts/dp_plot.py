@@ -37,16 +37,19 @@ def plot(results: dict, figs: dict, path: str) -> None:
                                        ("ta.F2c", "ship.propulsion[2].thrust", "pod 2 (starboard)"),
                                        ("ta.F3c", "ship.bowThruster.side_force", "bow tunnel thruster")]):
         a = ax[1 + j // 2, j % 2]
+        top = 1.3 * max(float(np.max(np.abs(r[dl if k != "ideal" else c]))) for k, r in results.items())
         for k, r in results.items():
             a.plot(r["t"], r[c] / 1e3, color=COLORS[k], lw=0.8, ls="--", label=f"{k}: commanded")
             if k != "ideal":
                 a.plot(r["t"], r[dl] / 1e3, color=COLORS[k], lw=1.2, label=f"{k}: delivered")
         a.set(xlabel="t (s)", ylabel="thrust (kN)", title=f"Thrust, {name}")
-        a.legend(fontsize=7, ncol=2, loc="lower right")
+        a.set_ylim(-top / 1e3, top / 1e3)  # a run's commands beyond the axis: after a blackout
+        a.legend(fontsize=7, ncol=2, loc="lower left")
     a = ax[2, 1]
     for k in es:
         r = results[k]
-        a.plot(r["t"], r["ship.bus.f"], color=COLORS[k], lw=1, label=f"{k}: f")
+        f = np.where(r["ship.pms.blackout"] > 0.5, np.nan, r["ship.bus.f"])  # a dead bus has no frequency
+        a.plot(r["t"], f, color=COLORS[k], lw=1, label=f"{k}: f")
     a.set(xlabel="t (s)", ylabel="bus frequency (Hz)", title="Bus frequency")
     if es:
         a.legend(fontsize=7, loc="lower left")
