@@ -87,7 +87,7 @@ def thrust_figures(r: dict, delivered: list[str]) -> dict:
 
 def figures(kind: str, r: dict, trip_time: float, base: dict | None) -> dict:
     f = {"run": kind, "t_end_s": float(r["t"][-1]), "tracking": d.tracking(r),
-         "tracking_move": d.tracking(r, t_from=200.0)}
+         "tracking_move": d.tracking(r, t_from=200.0) if r["t"][-1] > 200.0 else None}
     delivered = CMD if kind == "ideal" else DELIVERED
     f["thrust"] = thrust_figures(r, delivered)
     f["ideal_propeller_energy_kWh"] = d.ideal_energy(r, delivered) / 3.6e6
@@ -99,7 +99,7 @@ def figures(kind: str, r: dict, trip_time: float, base: dict | None) -> dict:
         f["set_power_max_kW"] = float(np.max(p)) / 1e3
         f["bus_f_Hz"] = [float(np.min(r["ship.bus.f"])), float(np.max(r["ship.bus.f"]))]
         f["bus_U_pu"] = [float(np.min(r["ship.bus.U_pu"])), float(np.max(r["ship.bus.U_pu"]))]
-        late = r["t"] >= 20.0  # after the bow thruster's soft start (3 ... 10 s)
+        late = r["t"] >= min(20.0, float(r["t"][-1]))  # after the bow thruster's soft start (3 ... 10 s)
         f["bus_f_Hz_from_20s"] = [float(np.min(r["ship.bus.f"][late])), float(np.max(r["ship.bus.f"][late]))]
         f["bus_U_pu_from_20s"] = [float(np.min(r["ship.bus.U_pu"][late])), float(np.max(r["ship.bus.U_pu"][late]))]
         f["blackout"] = bool(np.any(r["ship.pms.blackout"] > 0.5))
