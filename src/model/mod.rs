@@ -38,6 +38,7 @@ pub mod thruster;
 pub mod thrust_control;
 pub mod zigzag;
 pub mod vessel;
+pub mod vessel_dp;
 
 pub use io::{Inputs, Outputs, MAX_SETS, N_PROP, N_THR};
 pub use plant::{layout, GridParams, Params, Plant, PlantParams, Steady, ShipParams, StateVec, N_DISCRETE, N_STATES};
