@@ -18,7 +18,7 @@ Runs (each prints its figures; --json prints one JSON object instead):
   bow-start  electric without the bow thruster (its command held at 0) and set 2 taken off the
              bus at 120 s (plant.n_online = 1, one set holding station); at 150 s ThMPC's command
              reaches it and requests its start (thrust control): the PMS blocks it for want of
-             spare power and starts the standby set; the start goes ahead once that set is on
+             spare power and starts the standby set; the start goes ahead once that set is on the bus
 
 Figures: position error |(north, east) - reference| (RMS and largest), commanded vs delivered
 thrust per thruster, and energy: for ElectricShip the electrical energy the sets delivered
@@ -173,11 +173,14 @@ def read_csv(path: str) -> dict:
 
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--runs", default="ideal,electric,trip,trip-nopms,bow-start")
-    ap.add_argument("--duration", type=float, default=600.0)
-    ap.add_argument("--trip-time", type=float, default=215.0)
-    ap.add_argument("--out", default=os.path.join(d.REPO, "out", "dp-ship"))
-    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--runs", default="ideal,electric,trip,trip-nopms,bow-start",
+                    help="comma-separated runs to make (see Runs above; default: all five)")
+    ap.add_argument("--duration", type=float, default=600.0, help="simulated time of each run (s; default 600)")
+    ap.add_argument("--trip-time", type=float, default=215.0,
+                    help="time of generator set 2's trip in the trip runs (s; default 215)")
+    ap.add_argument("--out", default=os.path.join(d.REPO, "out", "dp-ship"),
+                    help="folder of the CSV files and plots (default: out/dp-ship)")
+    ap.add_argument("--json", action="store_true", help="print one JSON object of every run's figures instead of the text report")
     ap.add_argument("--reuse", action="store_true", help="read the runs from <out>/dp_<run>.csv when present (figures and plot only)")
     a = ap.parse_args(argv)
     runs = [k for k in a.runs.split(",") if k]

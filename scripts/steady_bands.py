@@ -61,11 +61,13 @@ def bands(case: str, fmu: str = trials.FMU, seconds: float = 60.0, old: bool = F
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--fmu", default=trials.FMU)
-    ap.add_argument("--seconds", type=float, default=60.0)
-    ap.add_argument("--old", action="store_true")
-    ap.add_argument("cases", nargs="*", default=list(CASES))
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()),
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument("--fmu", default=trials.FMU, help="the FMU to run")
+    ap.add_argument("--seconds", type=float, default=60.0, help="length of each run with the inputs held (s)")
+    ap.add_argument("--old", action="store_true",
+                    help="set init.steady = false (the start before the steady-state initialisation) where the FMU declares it")
+    ap.add_argument("cases", nargs="*", default=list(CASES), help="which starts to run: kvlcc2, example, runup")
     a = ap.parse_args(argv)
     for c in a.cases:
         b = bands(c, a.fmu, a.seconds, a.old)
