@@ -26,7 +26,9 @@
 //!   `vessel.psi`;
 //! * the bus: `BusFeedback` (power W, voltage pu, frequency Hz) and the external-grid group
 //!   (`grid.U_pu`, `grid.f_pu` in; `grid.P`, `grid.Q`, `grid.G`, `grid.B` out);
-//! * the set-points and commands: `Generic` groups.
+//! * the set-points and commands: `Generic` groups; with thrust control the set-points in N
+//!   (`thrust_setpoints`, inputs) and the thrust each drive can deliver now (`thrust_available`,
+//!   outputs).
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
@@ -70,6 +72,28 @@ pub const GROUPS: &[Group] = &[
     g("Generic", "bowThruster_setpoints", &[("bowThruster.gamma_set", None), ("bowThruster.pitch_set", None)]),
     g("Generic", "sternThruster_setpoints", &[("sternThruster.gamma_set", None), ("sternThruster.pitch_set", None)]),
     g("Generic", "rudder_setpoint", &[("rudder.angle_set", None)]),
+    // thrust control (plant.thrust_control, docs/model.md §12a): the set-points in N a thrust
+    // allocation gives, and the thrust each drive can deliver now
+    g(
+        "Generic",
+        "thrust_setpoints",
+        &[
+            ("propulsion[1].thrust_set", None),
+            ("propulsion[2].thrust_set", None),
+            ("bowThruster.thrust_set", None),
+            ("sternThruster.thrust_set", None),
+        ],
+    ),
+    g(
+        "Generic",
+        "thrust_available",
+        &[
+            ("propulsion[1].thrust_available", None),
+            ("propulsion[2].thrust_available", None),
+            ("bowThruster.thrust_available", None),
+            ("sternThruster.thrust_available", None),
+        ],
+    ),
     g(
         "Generic",
         "plant_commands",

@@ -120,6 +120,7 @@ def test_groups_name_fmu_variables_with_their_units(md, variables):
     assert {"pod1_shaft", "ship_motion", "actuators_moment", "vessel_heading"} <= set(groups["Generic"])
     assert groups["BusFeedback"] == ["bus"]
     assert "pod1_setpoints" in groups["Generic"] and "external_grid" in groups["Generic"]
+    assert {"thrust_setpoints", "thrust_available"} <= set(groups["Generic"])
 
 
 def test_the_system_structure_is_valid():
