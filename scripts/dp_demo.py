@@ -202,12 +202,13 @@ def main(argv: list[str]) -> int:
         if not a.json:
             print(json.dumps(figs[k], indent=1))
     import dp_plot
+    lim = dp_plot.limits(d.ES_FMU)
     main_runs = {k: results[k] for k in ("ideal", "electric") if k in results}
     if main_runs:
-        dp_plot.plot(main_runs, figs, os.path.join(a.out, "dp_demo.png"))
+        dp_plot.plot(main_runs, figs, os.path.join(a.out, "dp_demo.png"), lim)
     fault_runs = {k: results[k] for k in ("electric", "trip", "trip-nopms", "bow-start") if k in results}
     if len(fault_runs) > 1 or (fault_runs and "electric" not in fault_runs):
-        dp_plot.plot(fault_runs, figs, os.path.join(a.out, "dp_faults.png"))
+        dp_plot.plot(fault_runs, figs, os.path.join(a.out, "dp_faults.png"), lim)
     if a.json:
         print(json.dumps(figs))
     return 0

@@ -15,8 +15,42 @@ import numpy as np  # noqa: E402
 
 COLORS = {"ideal": "k", "electric": "tab:blue", "trip": "tab:red", "trip-nopms": "tab:orange", "bow-start": "tab:green"}
 
+#: The DP vessel's limits drawn in the figure, read from the FMU at vessel.preset = 2: the set's
+#: rating, the permanent frequency and voltage tolerances of IACS UR E5 (quality.f_band,
+#: quality.U_band_low/high) and the under-frequency relay's pick-up (protection.f_under_pu).
+LIMIT_NAMES = ("genset.P_rated", "genset.f_rated", "quality.f_band", "quality.U_band_low", "quality.U_band_high",
+               "protection.f_under_pu")
 
-def plot(results: dict, figs: dict, path: str) -> None:
+
+def limits(fmu: str) -> dict[str, float]:
+    """The values of LIMIT_NAMES of the DP vessel preset (one 0.1 s run of `fmu` in fmpy)."""
+    import fmpy
+
+    r = fmpy.simulate_fmu(fmu, start_values={"vessel.preset": 2}, stop_time=0.1, output_interval=0.1,
+                          output=list(LIMIT_NAMES))
+    return {n: float(r[n][0]) for n in LIMIT_NAMES}
+
+
+def draw_limits(a, lines: list[tuple[float, str]]) -> None:
+    """Horizontal lines at the limits inside the data's own y-range (the axis stays on the data, so
+    that a 0.5 Hz swing is not flattened by a 5 % band); the limits outside it are listed in a
+    note on the panel instead."""
+    lo, hi = a.get_ylim()
+    outside = []
+    for y, label in lines:
+        if lo <= y <= hi:
+            a.axhline(y, color="tab:red", lw=0.8, ls="-.")
+            a.text(a.get_xlim()[1], y, label, color="tab:red", fontsize=7, ha="right", va="bottom")
+        else:
+            outside.append(label)
+    if outside:
+        a.text(0.99, 0.02, "off the axis: " + "; ".join(outside), transform=a.transAxes, fontsize=7,
+               color="tab:red", ha="right", va="bottom")
+
+
+def plot(results: dict, figs: dict, path: str, lim: dict[str, float] | None = None) -> None:
+    """The figure of `results` (runs by name) with their figures `figs`, written to `path`; `lim`
+    ([`limits`]) draws the DP vessel's limits on the ElectricShip panels."""
     es = [k for k in results if k != "ideal"]
     fig, ax = plt.subplots(4, 2, figsize=(14, 15))
     a = ax[0, 0]
@@ -53,13 +87,21 @@ def plot(results: dict, figs: dict, path: str) -> None:
     a.set(xlabel="t (s)", ylabel="bus frequency (Hz)", title="Bus frequency")
     if es:
         a.legend(fontsize=7, loc="lower left")
+    if es and lim:
+        fr, band = lim["genset.f_rated"], lim["quality.f_band"]
+        draw_limits(a, [(fr * (1 - band), f"-{band:.0%} (UR E5 permanent) {fr * (1 - band):.1f} Hz"),
+                        (fr * (1 + band), f"+{band:.0%} {fr * (1 + band):.1f} Hz"),
+                        (fr * lim["protection.f_under_pu"], f"f< relay pick-up {fr * lim['protection.f_under_pu']:.1f} Hz")])
     a = ax[3, 0]
     for k in es:
         r = results[k]
         a.plot(r["t"], r["ship.bus.U_pu"], color=COLORS[k], lw=1, label=k)
-    a.set(xlabel="t (s)", ylabel="bus voltage (pu)", title="Bus voltage")
+    a.set(xlabel="t (s)", ylabel="bus voltage (pu of U_r)", title="Bus voltage")
     if es:
         a.legend(fontsize=7, loc="lower left")
+    if es and lim:
+        lo, hi = lim["quality.U_band_low"], lim["quality.U_band_high"]
+        draw_limits(a, [(1 - lo, f"-{lo:.0%} (UR E5 permanent) {1 - lo:.2f} pu"), (1 + hi, f"+{hi:.0%} {1 + hi:.2f} pu")])
     a = ax[3, 1]
     for k in es:
         r = results[k]
@@ -68,6 +110,9 @@ def plot(results: dict, figs: dict, path: str) -> None:
     a.set(xlabel="t (s)", ylabel="P (kW)", title="Generator set loading")
     if es:
         a.legend(fontsize=7, ncol=2, loc="upper left")
+    if es and lim:
+        a.set_ylim(0.0, max(a.get_ylim()[1], 1.1 * lim["genset.P_rated"] / 1e3))
+        draw_limits(a, [(lim["genset.P_rated"] / 1e3, f"set rating {lim['genset.P_rated'] / 1e3:.0f} kW")])
     for a in ax.flat:
         a.grid(alpha=0.3)
         if not a.lines:
