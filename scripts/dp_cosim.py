@@ -43,7 +43,7 @@ IDEAL = [
     ("ta", "alpha1", "osom", "input[1]"), ("ta", "alpha2", "osom", "input[2]"),
     ("ta", "Fxg", "obs", "tau[1]"), ("ta", "Fyg", "obs", "tau[2]"), ("ta", "Mzg", "obs", "tau[3]"),
 ]
-# ElectricShip in the loop (interface of issue 16: hull.external, plant.thrust_control): ThMPC's
+# ElectricShip in the loop (hull.external, plant.thrust_control): ThMPC's
 # thrust commands and azimuths to ElectricShip; its delivered thrusts and actual azimuths to OSOM;
 # the delivered forces in the earth frame to the observer; the observer's filtered motion back to
 # ElectricShip. Azimuths: OSOM/ThMPC's + alpha vectors the thrust to starboard (measured: OSOM
