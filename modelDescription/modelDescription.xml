@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{eec5aef5-6e07-87e6-94c1-583c77e3e5d1}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{2d3f69f7-0635-8d92-a083-781ecfde1f60}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -37,6 +37,10 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
       <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kWh" factor="2.7777777777777776e-7"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -689,6 +693,27 @@
     </ScalarVariable>
     <ScalarVariable name="sternThruster.thrust_available" valueReference="1903" description="Stern thruster: thrust T_Th it can deliver now (N, &gt;= 0): the rated thrust at the present motor speed once the motor is up and the pitch released, else 0 (not started, start blocked, dead bus, not fitted); 0 unless plant.thrust_control" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="genset[1].E" valueReference="1910" description="Generator set 1: electrical energy delivered since the start of the run, the integral of genset[1].P (trapezoidal rule over every accepted integrator step and located event, independent of the communication step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
+    </ScalarVariable>
+    <ScalarVariable name="genset[2].E" valueReference="1911" description="Generator set 2: electrical energy delivered since the start of the run, the integral of genset[2].P (trapezoidal rule over every accepted integrator step and located event, independent of the communication step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[1].E_in" valueReference="1912" description="Converter 1: energy drawn from the bus since the start of the run, the integral of propulsion[1].P_in (trapezoidal rule over every accepted integrator step and located event)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
+    </ScalarVariable>
+    <ScalarVariable name="propulsion[2].E_in" valueReference="1913" description="Converter 2: energy drawn from the bus since the start of the run, the integral of propulsion[2].P_in (trapezoidal rule over every accepted integrator step and located event)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
+    </ScalarVariable>
+    <ScalarVariable name="bowThruster.E_in" valueReference="1914" description="Bow thruster: energy drawn from the bus since the start of the run, the integral of bowThruster.P_in (trapezoidal rule over every accepted integrator step and located event)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.E_in" valueReference="1915" description="Stern thruster: energy drawn from the bus since the start of the run, the integral of sternThruster.P_in (trapezoidal rule over every accepted integrator step and located event)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
+    </ScalarVariable>
+    <ScalarVariable name="hotel.E" valueReference="1916" description="Hotel load: energy drawn from the bus since the start of the run, the integral of hotel.P (trapezoidal rule over every accepted integrator step and located event)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kWh"/>
     </ScalarVariable>
     <ScalarVariable name="ship.L" valueReference="10000" description="Length between perpendiculars L (length base)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="65.1"/>
@@ -1798,8 +1823,15 @@
       <Unknown index="200"/>
       <Unknown index="201"/>
       <Unknown index="202"/>
-      <Unknown index="497"/>
-      <Unknown index="498"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -1980,15 +2012,15 @@
       <Unknown index="200"/>
       <Unknown index="201"/>
       <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
       <Unknown index="205"/>
-      <Unknown index="386"/>
-      <Unknown index="459"/>
-      <Unknown index="460"/>
-      <Unknown index="461"/>
-      <Unknown index="462"/>
-      <Unknown index="463"/>
-      <Unknown index="464"/>
-      <Unknown index="465"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="212"/>
+      <Unknown index="393"/>
       <Unknown index="466"/>
       <Unknown index="467"/>
       <Unknown index="468"/>
@@ -2026,6 +2058,13 @@
       <Unknown index="500"/>
       <Unknown index="501"/>
       <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

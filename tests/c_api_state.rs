@@ -22,13 +22,20 @@ fn fmu_state_get_set_continues_bit_identically() {
     ok(unsafe { fmi2GetFMUstate(f.c, &mut s) });
     assert!(!s.is_null());
     let at_snapshot = f.output_bits();
+    let energies = ["genset[1].E", "genset[2].E", "propulsion[1].E_in", "bowThruster.E_in", "hotel.E"];
+    let e_snapshot: Vec<f64> = energies.iter().map(|n| f.get_real(n)).collect();
     ok(f.set_real(&["bowThruster.gamma_set", "bowThruster.pitch_set"], &[1.0, 0.8]));
     let t1 = run(&f, t, 0.2, 25);
     let first = f.output_bits();
     assert_ne!(first, at_snapshot, "the state advanced");
-    // Back to the snapshot (inputs included), same inputs again: the same bits.
+    let e_first: Vec<f64> = energies.iter().map(|n| f.get_real(n)).collect();
+    assert!(e_snapshot[0] > 0.0 && e_snapshot[3] == 0.0 && e_first[3] > 0.0, "{e_snapshot:?} {e_first:?}");
+    assert!(e_first.iter().zip(&e_snapshot).all(|(a, b)| a >= b) && e_first[0] > e_snapshot[0]);
+    // Back to the snapshot (inputs included), same inputs again: the same bits (the
+    // energies, discrete state, rewound with the rest).
     ok(unsafe { fmi2SetFMUstate(f.c, s) });
     assert_eq!(f.output_bits(), at_snapshot);
+    assert_eq!(energies.iter().map(|n| f.get_real(n)).collect::<Vec<_>>(), e_snapshot);
     assert!((f.last_successful_time() - t).abs() < 1e-12);
     assert_eq!(f.get_real("bowThruster.gamma_set"), 0.0);
     ok(f.set_real(&["bowThruster.gamma_set", "bowThruster.pitch_set"], &[1.0, 0.8]));

@@ -23,12 +23,14 @@
 //! carried state (see [`write_solver`]), then, if the plant is built, its discrete state
 //! (`Plant::discrete`: pitch interlocks, the maneuver tracker, the switchgear — breakers,
 //! relay timers, trips, thruster start interlocks, the standby start — and the quality-of-supply
-//! tracker and the extremes since `maneuver.start`, N_DISCRETE × f64; version 3 added the
+//! tracker, the extremes since `maneuver.start` and the energies since the start of the run,
+//! N_DISCRETE × f64; version 3 added the
 //! switchgear and the quality tracker; version 4 the extremes, the checksum, the PI step
 //! control's memory and the stiff method's kept Jacobian in the solver's carried state;
 //! version 5 the stiff method's known Jacobian pattern after it; version 6 the located
 //! extremes' windows, the last two samples of every tracked signal, after each tracker's record,
-//! and the pattern inside the stiff method's state, without its autonomy flag).
+//! and the pattern inside the stiff method's state, without its autonomy flag; version 7 the
+//! energy tracker, docs/model.md §16b.2, at the end of the discrete state).
 //! Outputs are not stored: they are recomputed from the state. The plant's derived
 //! quantities are rebuilt from the parameters. A change of this layout bumps
 //! [`FORMAT_VERSION`], which changes the GUID (version 4 added the checksum, together with the extremes).
@@ -49,7 +51,7 @@ use super::types::Status;
 use super::variables::{Access, Data, Value, VARIABLES};
 
 /// Version of the serialized layout (enters the GUID).
-pub const FORMAT_VERSION: u32 = 6;
+pub const FORMAT_VERSION: u32 = 7;
 /// First bytes of a serialized state.
 pub const MAGIC: [u8; 8] = *b"ESHIPFMU";
 /// Header length in bytes.

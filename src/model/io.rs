@@ -329,6 +329,8 @@ pub struct Outputs {
     pub maneuver: ManeuverOut,
     /// Extremes since `maneuver.start` (`extremes.rs`).
     pub extremes: super::extremes::ExtremesOut,
+    /// Electrical energies since the start of the run (`energy.rs`).
+    pub energy: super::energy::EnergyOut,
 }
 
 /// Protective trips since the start of the run.

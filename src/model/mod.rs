@@ -9,6 +9,7 @@
 
 pub mod complex;
 pub mod converter;
+pub mod energy;
 pub mod error;
 pub mod extremes;
 pub mod genset;

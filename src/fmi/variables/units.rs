@@ -65,6 +65,7 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "Hz", base: base(0, 0, -1, 0, 0), display: &[] },
     UnitDef { name: "N", base: base(1, 1, -2, 0, 0), display: &[DisplayUnit { name: "kN", factor: 1e-3 }] },
     UnitDef { name: "N.m", base: base(1, 2, -2, 0, 0), display: &[DisplayUnit { name: "kN.m", factor: 1e-3 }] },
+    UnitDef { name: "J", base: base(1, 2, -2, 0, 0), display: &[DisplayUnit { name: "kWh", factor: 1.0 / 3.6e6 }] },
     UnitDef { name: "W", base: base(1, 2, -3, 0, 0), display: &[DisplayUnit { name: "kW", factor: 1e-3 }] },
     UnitDef { name: "A", base: base(0, 0, 0, 1, 0), display: &[] },
     UnitDef { name: "V", base: base(1, 2, -3, -1, 0), display: &[] },

@@ -38,7 +38,7 @@ use super::io::{Inputs, Outputs, PmsOut, MAX_SETS, N_PROP, N_THR};
 use super::maneuver::{self, Tracker};
 use super::protection::{EventLog, N_SET_ELEMENTS};
 use super::{genset, hull, hull_model, protection, quality, thruster, error::ModelError};
-use super::extremes;
+use super::{energy, extremes};
 use super::hull_model::HullModel;
 use crate::solver::System;
 use crate::units::Bases;
@@ -92,9 +92,11 @@ pub const N_STATES: usize = layout::N;
 /// A flat state vector as the solver sees it.
 pub type StateVec = [f64; N_STATES];
 /// Number of discrete-state values ([`Plant::discrete`]).
-pub const N_DISCRETE: usize = N_THR + super::maneuver::N_DISCRETE + Switchgear::N + quality::N_DISCRETE + extremes::N_DISCRETE;
+pub const N_DISCRETE: usize = N_THR + super::maneuver::N_DISCRETE + Switchgear::N + quality::N_DISCRETE + extremes::N_DISCRETE + energy::N_DISCRETE;
+/// Offset of the energy tracker in [`Plant::discrete`] (the last).
+const ENERGY_AT: usize = N_DISCRETE - energy::N_DISCRETE;
 /// Offset of the extremes tracker in [`Plant::discrete`].
-const EXTREMES_AT: usize = N_DISCRETE - extremes::N_DISCRETE;
+const EXTREMES_AT: usize = ENERGY_AT - extremes::N_DISCRETE;
 
 
 /// What the protection and the PMS measure in one evaluation.
@@ -145,6 +147,8 @@ pub struct Plant {
     quality: quality::Tracker,
     /// Extremes since `maneuver.start` (`extremes.rs`).
     extremes: extremes::Tracker,
+    /// Electrical energies since the start of the run (`energy.rs`).
+    energy: energy::Tracker,
     /// Events since the last [`Plant::take_events`] (not part of the FMU state: the FMI
     /// layer drains it after every step).
     log: EventLog,
@@ -175,6 +179,7 @@ impl Plant {
             sw: Switchgear::default(),
             quality: quality::Tracker::default(),
             extremes: extremes::Tracker::default(),
+            energy: energy::Tracker::default(),
             log: EventLog::default(),
             warnings,
             handoff: handoff::Handoff::default(),
@@ -248,7 +253,7 @@ impl Plant {
     }
 
     /// The discrete state (pitch interlocks, maneuver tracker, switchgear and relays, quality
-    /// tracker) as numbers, for the FMU state. The event log is not included: it is empty at
+    /// tracker, extremes, energies) as numbers, for the FMU state. The event log is not included: it is empty at
     /// every communication point (the FMI layer drains it after each step).
     pub fn discrete(&self) -> [f64; N_DISCRETE] {
         let mut d = [0.0; N_DISCRETE];
@@ -259,7 +264,8 @@ impl Plant {
         d[N_THR..M].copy_from_slice(&self.tracker.to_array());
         d[M..M + Switchgear::N].copy_from_slice(&self.sw.to_array());
         d[M + Switchgear::N..EXTREMES_AT].copy_from_slice(&self.quality.to_array());
-        d[EXTREMES_AT..].copy_from_slice(&self.extremes.to_array());
+        d[EXTREMES_AT..ENERGY_AT].copy_from_slice(&self.extremes.to_array());
+        d[ENERGY_AT..].copy_from_slice(&self.energy.to_array());
         d
     }
 
@@ -276,8 +282,11 @@ impl Plant {
         q.copy_from_slice(&d[M + Switchgear::N..EXTREMES_AT]);
         let quality = quality::Tracker::from_array(&q)?;
         let mut x = [0.0; extremes::N_DISCRETE];
-        x.copy_from_slice(&d[EXTREMES_AT..]);
+        x.copy_from_slice(&d[EXTREMES_AT..ENERGY_AT]);
         let ext = extremes::Tracker::from_array(&x)?;
+        let mut en = [0.0; energy::N_DISCRETE];
+        en.copy_from_slice(&d[ENERGY_AT..]);
+        let energy = energy::Tracker::from_array(&en)?;
         for (r, &x) in self.thr_ready.iter_mut().zip(d.iter()) {
             *r = x != 0.0;
         }
@@ -285,6 +294,7 @@ impl Plant {
         self.sw = sw;
         self.quality = quality;
         self.extremes = ext;
+        self.energy = energy;
         self.log = EventLog::default();
         Ok(())
     }
@@ -330,6 +340,7 @@ impl Plant {
         out.protection = self.sw.trips.outputs();
         out.quality = self.quality.outputs(&self.params.quality, &self.sample(t, &e.meas), self.params.genset.f_rated_hz);
         out.extremes = self.extremes.outputs();
+        out.energy = self.energy.outputs();
         let m = &e.meas;
         out.pms = PmsOut {
             n_online: m.n_on as i32,
@@ -405,8 +416,9 @@ impl Plant {
         steer(self) != before
     }
 
-    /// The quality and extremes trackers take the sample of one evaluation at time `t`.
+    /// The quality, extremes and energy trackers take the sample of one evaluation at time `t`.
     fn sample_extremes(&mut self, t: f64, m: &Meas, out: &Outputs) {
+        self.energy.update(t, out);
         let s = self.sample(t, m);
         self.quality.update(&self.params.quality, &s);
         let f_r = self.params.genset.f_rated_hz;
@@ -568,5 +580,7 @@ impl Plant {
 mod tests;
 #[cfg(test)]
 mod peak_tests;
+#[cfg(test)]
+mod energy_tests;
 #[cfg(test)]
 mod steady_tests;

@@ -374,6 +374,7 @@ fn discrete_state_round_trip_after_trips() {
     assert_eq!(other.discrete(), d);
     assert_eq!(other.sw, r.plant.sw);
     assert_eq!(other.quality, r.plant.quality);
+    assert_eq!(other.energy, r.plant.energy);
     let mut bad = d;
     bad[N_THR + super::super::maneuver::N_DISCRETE + 3 * MAX_SETS + N_PROP + 2 * N_SET_ELEMENTS + 2 * N_PROP] = 0.5;
     assert!(other.set_discrete(&bad).is_err(), "a fractional trip count is refused");
