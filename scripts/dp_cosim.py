@@ -71,7 +71,10 @@ ES_RECORD = ["propulsion[1].thrust", "propulsion[2].thrust", "bowThruster.side_f
              "propulsion[2].azimuth", "propulsion[1].thrust_available", "propulsion[2].thrust_available",
              "bowThruster.thrust_available", "actuators.F_north", "actuators.F_east", "actuators.N",
              "genset[1].P", "genset[2].P", "bus.f", "bus.U_pu", "pms.available_power", "pms.spare_power",
-             "propulsion[1].P_in", "propulsion[2].P_in", "bowThruster.P_in", "bowThruster.gamma"]
+             "propulsion[1].P_in", "propulsion[2].P_in", "bowThruster.P_in", "bowThruster.gamma",
+             # energies since the start of the run, integrated inside the FMU (docs/model.md 16b.2)
+             "genset[1].E", "genset[2].E", "propulsion[1].E_in", "propulsion[2].E_in", "bowThruster.E_in",
+             "sternThruster.E_in", "hotel.E"]
 ES_BOOL = ["genset[1].online", "genset[2].online", "pms.limiting", "bowThruster.start_blocked", "pms.blackout"]
 FMUS = {"dp": "DPController.fmu", "obs": "NLPobserver.fmu", "ref": "ReferenceGenerator.fmu",
         "ta": "ThMPC.fmu", "osom": "OSOM.fmu"}
@@ -264,6 +267,9 @@ def tracking(r: dict[str, np.ndarray], t_from: float = 0.0) -> dict[str, float]:
 
 
 def ideal_energy(r: dict[str, np.ndarray], forces: list[str]) -> float:
-    """Energy (J) of the ideal-thruster power (momentum theory, see ideal_thrust_power)."""
+    """Energy (J) of the ideal-thruster power (momentum theory, see ideal_thrust_power) of the
+    recorded thrusts `forces`, by the trapezoid over the recorded samples: an estimate of the
+    thrusts OSOM receives (for the ideal run ThMPC's commands), not an FMU figure; ElectricShip's
+    electrical energies are its own outputs genset[k].E, ….E_in (integrated inside the FMU)."""
     p = sum(ideal_thrust_power(r[f], a) for f, a in zip(forces, AREA))
     return float(np.trapezoid(p, r["t"]))

@@ -22,9 +22,12 @@ Runs (each prints its figures; --json prints one JSON object instead):
 
 Figures: position error |(north, east) - reference| (RMS and largest), commanded vs delivered
 thrust per thruster, and energy: for ElectricShip the electrical energy the sets delivered
-(integral of genset[1].P + genset[2].P); for both, the ideal-propeller (actuator-disc, bollard)
-power of the delivered thrusts, P = |T|^1.5 / sqrt(2 rho A) with OSOM's disc areas (12 m^2
-main, 3.14 m^2 tunnel), integrated. Writes out/dp-ship/dp_<run>.csv, dp_demo.png (ideal and
+(genset[1].E + genset[2].E) and the thrusters drew (propulsion[j].E_in, bowThruster.E_in,
+sternThruster.E_in) at the end of the run, FMU outputs integrated inside the FMU at every
+accepted integrator step and located event (docs/model.md section 16b.2), not from these
+samples; for both, the ideal-propeller (actuator-disc, bollard) power of the delivered thrusts,
+P = |T|^1.5 / sqrt(2 rho A) with OSOM's disc areas (12 m^2 main, 3.14 m^2 tunnel), integrated
+here over the recorded samples (a figure of the thrusts OSOM receives, not of the FMU). Writes out/dp-ship/dp_<run>.csv, dp_demo.png (ideal and
 electric) and dp_faults.png (electric and the fault runs).
 
 Usage: scripts/dp-demo [--runs ideal,electric,trip,trip-nopms,bow-start] [--duration 600]
@@ -54,6 +57,8 @@ RECOVERED_M = 0.01  # a fault run has recovered when its track is back within 1 
 RUNS = ("ideal", "electric", "trip", "trip-nopms", "bow-start")
 CMD = ["ta.F1c", "ta.F2c", "ta.F3c"]
 DELIVERED = ["ship.propulsion[1].thrust", "ship.propulsion[2].thrust", "ship.bowThruster.side_force"]
+SET_ENERGY = ["genset[1].E", "genset[2].E"]
+THRUSTER_ENERGY = ["propulsion[1].E_in", "propulsion[2].E_in", "bowThruster.E_in", "sternThruster.E_in"]
 
 
 def run_one(kind: str, sc: d.Scenario, trip_time: float) -> dict:
@@ -93,9 +98,9 @@ def figures(kind: str, r: dict, trip_time: float, base: dict | None) -> dict:
     f["ideal_propeller_energy_kWh"] = d.ideal_energy(r, delivered) / 3.6e6
     if kind != "ideal":
         p = r["ship.genset[1].P"] + r["ship.genset[2].P"]
-        f["set_energy_kWh"] = float(np.trapezoid(p, r["t"])) / 3.6e6
-        p_th = r["ship.propulsion[1].P_in"] + r["ship.propulsion[2].P_in"] + r["ship.bowThruster.P_in"]
-        f["thruster_energy_kWh"] = float(np.trapezoid(p_th, r["t"])) / 3.6e6
+        # the FMU's own energies at the last communication point (every one is a sample of them)
+        f["set_energy_kWh"] = float(sum(r[f"ship.{v}"][-1] for v in SET_ENERGY)) / 3.6e6
+        f["thruster_energy_kWh"] = float(sum(r[f"ship.{v}"][-1] for v in THRUSTER_ENERGY)) / 3.6e6
         f["set_power_max_kW"] = float(np.max(p)) / 1e3
         f["bus_f_Hz"] = [float(np.min(r["ship.bus.f"])), float(np.max(r["ship.bus.f"]))]
         f["bus_U_pu"] = [float(np.min(r["ship.bus.U_pu"])), float(np.max(r["ship.bus.U_pu"]))]

@@ -8,7 +8,9 @@
   delivered thrust follows the command within 10 % of its mean over the last 60 s;
 * the azimuths reach OSOM with OSOM's sign (ssc:LinearTransformation factor -1 applied by
   libcosim's SSP import): OSOM's input[j] = -propulsion[j].azimuth (one step behind);
-* the bus stays up: no blackout, frequency within 2 % of 50 Hz.
+* the bus stays up: no blackout, frequency within 2 % of 50 Hz;
+* the energies the demo reports are the FMU's own (genset[k].E, ….E_in): they balance on the
+  bus and agree with the host's trapezoid of its samples where the powers are smooth.
 """
 
 from __future__ import annotations
@@ -62,3 +64,28 @@ def test_osom_gets_the_azimuths_with_its_sign(run):
 def test_the_bus_stays_up(run):
     assert not np.any(run["ship.pms.blackout"] > 0.5)
     assert np.all(np.abs(run["ship.bus.f"] - 50.0) < 1.0)
+
+
+def test_the_energies_are_the_fmu_s_own(run):
+    """genset[k].E and the thrusters' E_in (integrated inside the FMU, docs/model.md section
+    16b.2, read by the demo at the end): over the quiet last 60 s (station keeping, no start
+    transient) their increase is the host's trapezoid of its own 0.4 s samples of the powers
+    within 1e-3; over the whole run the sets' energy is the loads' (thrusters and hotel) to
+    1e-9, and it never decreases."""
+    sets = run["ship.genset[1].E"] + run["ship.genset[2].E"]
+    thr = sum(run[f"ship.{n}"] for n in d_names("E_in"))
+    loads = thr + run["ship.hotel.E"]
+    assert sets[-1] > 1e6 and thr[-1] > 1e5, (sets[-1], thr[-1])
+    assert np.all(np.diff(sets) > 0.0)
+    np.testing.assert_allclose(loads, sets, rtol=1e-9)
+    late = run["t"] >= T_END - 60.0
+    t = run["t"][late]
+    p = (run["ship.genset[1].P"] + run["ship.genset[2].P"])[late]
+    p_thr = sum(run[f"ship.{n}"] for n in d_names("P_in"))[late]
+    assert sets[late][-1] - sets[late][0] == pytest.approx(np.trapezoid(p, t), rel=1e-3)
+    assert thr[late][-1] - thr[late][0] == pytest.approx(np.trapezoid(p_thr, t), rel=1e-3)
+
+
+def d_names(what):
+    """The ES_RECORD names of the drives' and thrusters' `what` (E_in or P_in)."""
+    return [n for n in d.ES_RECORD if n.endswith(f".{what}") and not n.startswith("hotel")]
