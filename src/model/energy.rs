@@ -77,10 +77,10 @@ impl Tracker {
         let p = powers(out);
         let dt = t - self.t;
         if self.seen && dt > 0.0 {
-            for i in 0..N {
-                let de = 0.5 * (self.p[i] + p[i]) * dt;
+            for ((e, &p0), &p1) in self.e.iter_mut().zip(&self.p).zip(&p) {
+                let de = 0.5 * (p0 + p1) * dt;
                 if de.is_finite() {
-                    self.e[i] += de;
+                    *e += de;
                 }
             }
         }
