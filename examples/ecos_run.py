@@ -3,7 +3,7 @@
 communication steps of 0.5 s; both pods set to alpha = 0.3 after initialisation, 40 steps (20 s),
 then the end state. Variables are addressed as "ship::<FMU variable name>". Needs
 scripts/build-fmu first.
-Usage: python examples/ecos_run.py [--json]     (--json: one JSON line, for the tests)
+Usage: .venv/bin/python examples/ecos_run.py [--json]     (--json: one JSON line, for the tests)
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 both pods at alpha = 0.3, the bow thruster started at full pitch at T = 15), simulated with
 fmpy.simulate_fmu in communication steps of 0.5 s; prints the end state and the FMU's own
 maneuver indicators. Needs scripts/build-fmu first.
-Usage: python examples/fmpy_run.py [--json]     (--json: one JSON line, for the tests)
+Usage: .venv/bin/python examples/fmpy_run.py [--json]     (--json: one JSON line, for the tests)
 """
 
 from __future__ import annotations

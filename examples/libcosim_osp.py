@@ -7,7 +7,7 @@ target/fmu/ElectricShip_OspModelDescription.xml, which libcosim reads beside the
 
 Runs 20 s in steps of 0.5 s with both pods at alpha = 0.3 and prints, at the end, what the ship
 computed and what the telegraph received. Needs scripts/build-fmu first.
-Usage: python examples/libcosim_osp.py [--json]     (--json: one JSON line, for the tests)
+Usage: .venv/bin/python examples/libcosim_osp.py [--json]     (--json: one JSON line, for the tests)
 """
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ starts in that steady turn (init.steady solves the operating point of the initia
 libcosim opens the .ssp (SystemStructure.ssd) or any .ssd of the unpacked package; Ecos 0.7
 opens only SystemStructure.ssd and applies a parameter set only when init() names it, so for
 KTR025 and KVLCC2 the script unpacks the package and puts their .ssd in the place of SystemStructure.ssd.
-Usage: python examples/ssp_run.py [--json]     (--json: one JSON line, for the tests)
+Usage: .venv/bin/python examples/ssp_run.py [--json]     (--json: one JSON line, for the tests)
 """
 
 from __future__ import annotations

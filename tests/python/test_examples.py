@@ -5,6 +5,7 @@ examples/ssp_run.py are run by test_osp.py and test_ssp.py; every example answer
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -21,6 +22,25 @@ def run(script: str, *args: str) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-4000:]
     return proc
+
+
+def readme_example_commands() -> list[tuple[str, str]]:
+    """Every example command of the README: (interpreter as written, script)."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    return re.findall(r"`(\S*python3?) (examples/\S+\.py)", text)
+
+
+def test_the_readme_runs_every_example_with_an_interpreter_that_has_its_packages():
+    """From a fresh shell (no activated venv, the system's PATH), the interpreter each README
+    command names imports what the examples import: a bare `python` fails there (Debian has no
+    `python`, and python3 has no fmpy)."""
+    commands = readme_example_commands()
+    assert {s for _, s in commands} == {f"examples/{p.name}" for p in EXAMPLES}, commands
+    env = {"PATH": "/usr/local/bin:/usr/bin:/bin", "HOME": str(Path.home())}
+    for interpreter, script in commands:
+        proc = subprocess.run(["bash", "-c", f"{interpreter} -c 'import fmpy, libcosimpy, ecospy'"],
+                              cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 0, (interpreter, script, proc.stderr[-2000:])
 
 
 @pytest.mark.parametrize("script", [p.name for p in EXAMPLES])
