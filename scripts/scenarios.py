@@ -277,8 +277,9 @@ RELAY_FUNCTION = {"under-frequency relay": 5, "over-frequency relay": 6, "under-
 
 def electrical_report(res, md, starts: dict, title: str = "") -> list[str]:
     """The electrical section of a run's report: peak currents, lowest and highest voltage and
-    frequency, the trips, and the verdict (within limits, or which limit was crossed and when, and
-    which one is closest)."""
+    frequency, the trips, and the verdict (within limits only if no setting or limit was crossed;
+    carried but with limits exceeded if relays picked up without operating; or not carried, which
+    limit was crossed and when; and which one is closest)."""
     last = res[-1]
     s = settings(md, starts)
     lines = [f"electrical report{': ' + title if title else ''}"]
@@ -317,7 +318,13 @@ def electrical_report(res, md, starts: dict, title: str = "") -> list[str]:
     if v["imposed"]:
         lines.append("  imposed trips (scenario): " + ", ".join(f"{describe_code(c)} at t = {t:.3f} s" for c, t in v["imposed"]))
     c = v["closest"]
-    if v["carried"]:
+    if v["carried"] and v["exceeded"]:
+        # a setting crossed is not "within the limits", even if no protection operated
+        lines.append("  verdict: CARRIED, but limits exceeded: " + "; ".join(
+            f"{r[0]} ({r[2]}){' picked up' if r in v['picked_up'] else ''}" for r in v["exceeded"])
+            + (" - relays picked up without tripping" if v["picked_up"] else "")
+            + f"; closest limit not crossed: {c[0]} ({c[2]}; {100 * c[1]:.0f} % of its allowance left)")
+    elif v["carried"]:
         lines.append(f"  verdict: CARRIED, within the limits; closest limit: {c[0]} ({c[2]}; "
                      f"{100 * c[1]:.0f} % of its allowance left)")
     else:
@@ -345,7 +352,8 @@ def trips_of(res) -> list[tuple[int, float]]:
 def verdict(res, md, starts: dict) -> dict:
     """Can the plant carry it? Not if a protection operated (a trip other than an imposed trip
     command, function 10), the bus blacked out, or the quality of supply left the class limits.
-    Returns {carried, why, closest (name, margin, text, class), picked_up [...], imposed [...]}."""
+    Returns {carried, why, closest (name, margin, text, class), picked_up [...], exceeded [...] (every
+    margin row crossed: relays that picked up, class limits), imposed [...]}."""
     last = res[-1]
     rows = margins(last, settings(md, starts))
     trips = trips_of(res)
@@ -361,8 +369,9 @@ def verdict(res, md, starts: dict) -> dict:
     lost = bool(np.any(res["pms.blackout"]))  # after a blackout the extremes are those of a dead bus
     picked = [] if lost else [r for r in rows if not r[3] and r[1] < 0 and RELAY_FUNCTION.get(r[0]) not in operated]
     ok_rows = [r for r in rows if r[1] >= 0] or rows
+    exceeded = [] if lost else [r for r in rows if r[1] < 0]  # every relay setting or class limit crossed
     return {"carried": not why, "why": why, "closest": min(ok_rows, key=lambda r: r[1]), "picked_up": picked,
-            "imposed": imposed}
+            "exceeded": exceeded, "imposed": imposed}
 
 
 def summary(fmu: str = FMU) -> list[str]:

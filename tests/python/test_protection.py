@@ -146,6 +146,24 @@ def test_set_trip_in_the_turn_with_pms_the_bus_survives_and_the_ship_keeps_turni
     assert S.verdict(r, md, sc.starts)["carried"]
 
 
+def test_set_trip_in_the_turn_with_pms_reports_the_limits_exceeded_not_within(runs, md):
+    """Issue 20, item 1/2: carried, but set 1 went over its I> and P> settings (its relays picked up
+    without operating): the verdict says so with the FMU's figures, never "within the limits"."""
+    sc, r = runs["c-pms"]
+    last = r[-1]
+    s = S.settings(md, sc.starts)
+    assert float(last["quality.I_max_pu"]) > s["protection.I1_pu"]  # the FMU's own extreme
+    assert float(last["quality.P_max_pu"]) > s["protection.P_over_pu"]
+    lines = S.electrical_report(r, md, sc.starts, "c")
+    verdict = [ln for ln in lines if "verdict:" in ln]
+    assert len(verdict) == 1, lines
+    v = verdict[0]
+    assert "within the limits" not in v and "CARRIED, but limits exceeded:" in v, v
+    assert f"I_max {float(last['quality.I_max_pu']):.3f} I_r vs {s['protection.I1_pu']:.2f}) picked up" in v, v
+    assert f"P_max {float(last['quality.P_max_pu']):.3f} P_r vs {s['protection.P_over_pu']:.2f}) picked up" in v, v
+    assert "relays picked up without tripping" in v
+
+
 # the PMS's back-off in motor::alpha_rate_pms (docs/model.md §15, "Tracking accuracy of the power
 # limit"): proportional in the excess x from 1 to PMS_FAST_FROM, faded out below |beta| = PMS_BETA_FADE
 PMS_FAST_FROM = 1.5
