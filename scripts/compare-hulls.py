@@ -6,7 +6,8 @@ defaults mmg.*: Clarke et al. linear derivatives and added masses, KVLCC2's nonl
 derivatives, the pods and the thruster as external forces; docs/mmg.md section 7).
 
 Prints D_C (steady circulation diameter, circle fitted over 30 <= T <= 40), tactical diameter,
-advance and transfer in ship lengths L for K_TR = 0.15 and 0.20. With --plot PATH it draws both
+advance and transfer in ship lengths L for K_TR = 0.15 and 0.20; an indicator the run did not reach
+reads "not reached", with a note of how far the heading turned by the end. With --plot PATH it draws both
 tracks (x north, y east, metres, equal axes) into a PNG; it writes nothing else.
 
 Usage: scripts/compare-hulls.py [--ktr 0.15 0.20] [--plot out/hulls.png] [--fmu PATH]
@@ -14,6 +15,7 @@ Usage: scripts/compare-hulls.py [--ktr 0.15 0.20] [--plot out/hulls.png] [--fmu 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 
@@ -25,6 +27,7 @@ if __name__ == "__main__":
     venv_python.ensure()
 
 import maneuver  # noqa: E402
+import numpy as np  # noqa: E402
 import trials  # noqa: E402
 
 HULLS = {"paper": {}, "mmg": {"hull.model": 1}}
@@ -36,8 +39,37 @@ def run_all(fmu: str, ktrs):
         for name, extra in HULLS.items():
             res, length, v0 = maneuver.run(fmu, ktr, extra)
             ind = trials.indicators(res["time"], res["ship.x"], res["ship.y"], res["ship.psi"], length, v0)
-            rows.append((name, ktr, ind.in_lengths(length), res))
+            rows.append((name, ktr, ind.in_lengths(length), res, heading_turned(res, length, v0)))
     return rows
+
+
+def cell(value: float, width: int) -> str:
+    """A figure in ship lengths, or "not reached" (never nan, never 0)."""
+    return f"{value:{width}.3f}" if math.isfinite(value) else "not reached".rjust(max(width, 11))
+
+
+def heading_turned(res, length: float, v0: float) -> tuple[float, float, float]:
+    """(degrees turned from T = 15 to the last sample, that sample's T, its time in s)."""
+    t = res["time"]
+    i0 = int(np.searchsorted(t * v0 / length, trials.T_THRUSTER - 1e-9))
+    turned = abs(float(res["ship.psi"][-1]) - float(res["ship.psi"][i0])) * 180.0 / math.pi
+    return turned, float(t[-1]) * v0 / length, float(t[-1])
+
+
+def table(rows) -> list[str]:
+    """The indicators' table; below it, for each run with an indicator not reached, which and why."""
+    out = [f"{'hull':6s} {'K_TR':>5s} {'D_C/L':>11s} {'tactical/L':>11s} {'advance/L':>11s} {'transfer/L':>11s}"]
+    notes = []
+    for name, ktr, ind, _, (turned, T, t) in rows:
+        vals = {"D_C": ind.turning_diameter, "tactical diameter": ind.tactical_diameter,
+                "advance": ind.advance, "transfer": ind.transfer}
+        out.append(f"{name:6s} {ktr:5.2f} " + " ".join(cell(v, 11) for v in vals.values()))
+        missing = [k for k, v in vals.items() if not math.isfinite(v)]
+        if missing:
+            notes.append(f"  {name} hull, K_TR = {ktr:.2f}: {', '.join(missing)} not reached (heading turned only "
+                         f"{turned:.1f} deg by T = {T:.0f}, t = {t:.0f} s; the tactical diameter needs 180 deg, "
+                         f"advance and transfer 90 deg)")
+    return out + notes
 
 
 def plot(rows, path: str) -> None:
@@ -47,7 +79,7 @@ def plot(rows, path: str) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.5, 6.5))
-    for name, ktr, ind, res in rows:
+    for name, ktr, ind, res, _ in rows:
         ax.plot(res["ship.y"], res["ship.x"], label=f"{name} hull, K_TR = {ktr:.2f}: D_C = {ind.turning_diameter:.2f} L")
     ax.set_xlabel("y east (m)")
     ax.set_ylabel("x north (m)")
@@ -66,9 +98,8 @@ def main(argv=None) -> int:
     ap.add_argument("--fmu", default=trials.FMU, help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
     args = ap.parse_args(argv)
     rows = run_all(args.fmu, args.ktr)
-    print(f"{'hull':6s} {'K_TR':>5s} {'D_C/L':>7s} {'tactical/L':>10s} {'advance/L':>9s} {'transfer/L':>10s}")
-    for name, ktr, ind, _ in rows:
-        print(f"{name:6s} {ktr:5.2f} {ind.turning_diameter:7.3f} {ind.tactical_diameter:10.3f} {ind.advance:9.3f} {ind.transfer:10.3f}")
+    for line in table(rows):
+        print(line)
     if args.plot:
         os.makedirs(os.path.dirname(os.path.abspath(args.plot)), exist_ok=True)
         plot(rows, args.plot)

@@ -6,6 +6,7 @@ fmu_instance.py, to every worker) and its per-process instance cache survives ac
 """
 from __future__ import annotations
 
+import math
 import os
 
 if __name__ == "__main__":
@@ -63,15 +64,34 @@ def run_point(fmu: str, point: dict) -> dict:
         ship.set("bowThruster.gamma_set", 1.0)
         ship.set("bowThruster.pitch_set", ship.start("bowThruster.pd_max"))
         ship.set("maneuver.start", True)
+        psi0 = ship.get("ship.psi")
         ship.step(t40 - t15)
         row.update({col: ship.get(name) for col, name in RESULTS.items()})
-        row["D_C_L"] /= length
-        row["tactical_L"] /= length
+        row.update(not_reached(ship, length, psi0))
         row["error"] = ""
     except Exception as exc:  # a refused step or value: recorded; the next run resets the instance
-        row.update({col: float("nan") for col in RESULTS})
+        row.update({col: float("nan") for col in (*RESULTS, "heading_change_deg")})
+        row["not_reached"] = ""
         row["error"] = f"{type(exc).__name__}: {exc}"
     return row
+
+
+def not_reached(ship, length: float, psi0: float) -> dict:
+    """The indicators in ship lengths, NaN where the FMU has not reached them (it outputs 0 until
+    known, maneuver.time_180 = -1 until 180 deg), with the heading change from maneuver.start to
+    T = 40 and the reason in `not_reached` ("" when both were reached)."""
+    turned = abs(ship.get("ship.psi") - psi0) * 180.0 / math.pi
+    out = {"heading_change_deg": turned, "D_C_L": ship.get("maneuver.turning_diameter") / length,
+           "tactical_L": ship.get("maneuver.tactical_diameter") / length}
+    why = []
+    if ship.get("maneuver.time_180") < 0.0:
+        out["tactical_L"] = float("nan")
+        why.append(f"tactical diameter: 180 deg not reached (heading turned {turned:.1f} deg by T = {T_END:.0f})")
+    if not out["D_C_L"] > 0.0:
+        out["D_C_L"] = float("nan")
+        why.append(f"D_C: no circle fitted by T = {T_END:.0f}")
+    out["not_reached"] = "; ".join(why)
+    return out
 
 
 def run_shipped_point(shipped: str, point: dict) -> dict:

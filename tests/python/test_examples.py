@@ -59,6 +59,30 @@ def test_the_fmpy_example_runs_the_paper_maneuver(fmu_path):
     assert 45.0 < end["quality.f_min"] < 50.0
 
 
+def test_the_fmpy_example_prints_units_and_not_reached_never_a_bare_zero(fmu_path):
+    """Issue 20, item 1: every printed figure carries its unit; an indicator the FMU has not reached
+    (it outputs 0 m, with maneuver.time_90 / time_180 = -1 s) reads "not reached" with the heading
+    turned, never "maneuver.advance 0"."""
+    out = run("fmpy_run.py").stdout.splitlines()
+    lines = {ln.split()[0]: ln.split(None, 1)[1] for ln in out if ln.startswith("  ")}
+    result = json.loads(run("fmpy_run.py", "--json").stdout.strip().splitlines()[-1])["end"]
+    assert set(lines) == set(result)
+    units = ("m", "s", "rad", "Hz", "N", "m/s", "rad/s")
+    for name, text in lines.items():
+        assert text.startswith("not reached (") or text.split()[-1] in units, (name, text)
+    for name, crossing, degrees in (("maneuver.advance", "maneuver.time_90", 90),
+                                    ("maneuver.transfer", "maneuver.time_90", 90),
+                                    ("maneuver.tactical_diameter", "maneuver.time_180", 180)):
+        if result[crossing] < 0:  # the FMU's own marker: not reached
+            assert result[name] == 0.0 and lines[name].startswith("not reached (heading turned only "), lines[name]
+            turned = float(lines[name].split("heading turned only ")[1].split()[0])
+            assert 0.0 < turned < degrees and f"of {degrees} by t = " in lines[name], lines[name]
+        else:
+            assert lines[name].endswith(" m") and result[name] != 0.0, lines[name]
+    # the paper's maneuver ends before 90 degrees (issue 20 saw "maneuver.advance 0"): the case is exercised
+    assert result["maneuver.time_90"] < 0
+
+
 def test_the_ecos_example_ends_where_fmpy_ends(fmu_path, new_sim):
     result = json.loads(run("ecos_run.py", "--json").stdout.strip().splitlines()[-1])
     sim = new_sim()

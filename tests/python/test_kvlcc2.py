@@ -204,6 +204,16 @@ def test_the_hull_comparison_of_docs_mmg_md(fmu_path):
     spec = importlib.util.spec_from_file_location("compare_hulls", ROOT / "scripts" / "compare-hulls.py")
     ch = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(ch)
-    rows = {name: ind for name, _, ind, _ in ch.run_all(str(fmu_path), [0.15])}
+    runs = ch.run_all(str(fmu_path), [0.15])
+    rows = {name: ind for name, _, ind, *_ in runs}
     assert rows["paper"].turning_diameter == pytest.approx(4.000, rel=0.02)
     assert rows["mmg"].turning_diameter == pytest.approx(2.125, rel=0.02)
+    # issue 20, item 1: an indicator not reached is printed as such with the heading turned, never nan
+    text = ch.table(runs)
+    assert not any("nan" in ln for ln in text), text
+    paper = next(ln for ln in text if ln.startswith("paper "))
+    assert math.isnan(rows["paper"].tactical_diameter)  # 180 deg not reached by T = 40 at K_TR = 0.15
+    assert paper.split()[3:5] == ["not", "reached"], paper
+    note = next(ln for ln in text if ln.startswith("  paper hull, K_TR = 0.15: "))
+    turned = float(note.split("heading turned only ")[1].split()[0])
+    assert 90.0 < turned < 180.0 and "tactical diameter" in note and "by T = 40" in note, note
