@@ -5,7 +5,11 @@ Writes one CSV of results per run (out/maneuver_KTR_<k>.csv), prints the table o
 circulation diameter D_C, tactical diameter, advance and transfer (in ship lengths), the electrical
 report of every run (docs/model.md §15: peak currents, lowest and highest voltage and frequency, trips, and
 the verdict: carried within the limits and the closest limit, or which limit was crossed and when),
-and draws the paper's Fig. 6 (tracks) and Fig. 7 (mode indicators at K_TR = 0.15) as PNG files in out/.
+and draws the paper's Fig. 6 (tracks) and Fig. 7 (mode indicators at K_TR = 0.15) as PNG files in out/
+(fig6_tracks.png, fig7_mode_indicators.png). A run off the defaults names its files by what differs,
+so that it never overwrites the main job's: --n-online 1 adds _sets1, --interval 0.1 _dt0.1,
+--stop-T 50 _T50 (out/maneuver_KTR_0.15_sets1.csv, out/fig6_tracks_sets1.png ...); every path
+written is printed.
 
 Usage: scripts/run-maneuver [--ktr 0.05 0.10 ...] [--n-online 1|2] [--interval S] [--stop-T T] [--out DIR] [--fmu PATH] [--no-plots]
 """
@@ -90,8 +94,22 @@ def run(fmu: str, k_tr: float, extra: dict | None = None, output_interval: float
     return res, length, v0
 
 
+def run_tag(args) -> str:
+    """The files' suffix of a run off the defaults ("" for the main job): _sets<n>, _dt<s>, _T<T>."""
+    d = {a.dest: a.default for a in parser()._actions}
+    tag = f"_sets{args.n_online}" if args.n_online != d["n_online"] else ""
+    tag += f"_dt{args.interval:g}" if args.interval != d["interval"] else ""
+    return tag + (f"_T{args.stop_T:g}" if args.stop_T != d["stop_T"] else "")
+
+
+def written(path: str) -> str:
+    """`path` as printed, saying when it replaced a file (of the same run: the names differ otherwise)."""
+    return os.path.relpath(path) + (" (replaced the earlier file of this run)" if os.path.exists(path) else "")
+
+
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
+    tag = run_tag(args)
     import fmpy
 
     os.makedirs(args.out, exist_ok=True)
@@ -102,12 +120,13 @@ def main(argv=None) -> int:
         t0 = time.perf_counter()
         res, length, v0 = run(args.fmu, k_tr, output_interval=args.interval, n_online=args.n_online)
         wall = time.perf_counter() - t0
-        csv_path = os.path.join(args.out, f"maneuver_KTR_{k_tr:.2f}.csv")
+        csv_path = os.path.join(args.out, f"maneuver_KTR_{k_tr:.2f}{tag}.csv")
+        shown = written(csv_path)
         trials.write_table(csv_path, res)
         rel = trials.indicators(res["time"], res["ship.x"], res["ship.y"], res["ship.psi"], length, v0).in_lengths(length)
         sim_t = float(res["time"][-1])
         print(f"run K_TR = {k_tr:.2f}: {sim_t:.1f} s simulated in {wall:.2f} s wall "
-              f"({sim_t / wall:.0f}x real time) -> {os.path.relpath(csv_path)}", flush=True)
+              f"({sim_t / wall:.0f}x real time) -> {shown}", flush=True)
         track = res
         if not np.isfinite(rel.tactical_diameter) and args.stop_T > trials.T_END:
             # 180 deg not reached by T = 40: the same maneuver, continued (inputs held), for the
@@ -142,16 +161,18 @@ def main(argv=None) -> int:
             print(line)
     if args.no_plots:
         return 0
-    f6 = os.path.join(args.out, "fig6_tracks.png")
+    f6 = os.path.join(args.out, f"fig6_tracks{tag}.png")
+    shown = written(f6)
     drawn = figures.figure6(tracks, sv, f6)
-    print(f"Fig. 6 (K_TR = {', '.join(f'{k:.2f}' for k in drawn)}) -> {os.path.relpath(f6)}")
+    print(f"Fig. 6 (K_TR = {', '.join(f'{k:.2f}' for k in drawn)}) -> {shown}")
     if any(abs(k - figures.FIG7_KTR) < 1e-9 for k in args.ktr):
         res7, _, _ = run(args.fmu, figures.FIG7_KTR, output_interval=figures.FIG7_INTERVAL, n_online=args.n_online)
-        f7 = os.path.join(args.out, "fig7_mode_indicators.png")
+        f7 = os.path.join(args.out, f"fig7_mode_indicators{tag}.png")
+        shown = written(f7)
         limits = scenarios.settings(md, {"plant.K_TR": figures.FIG7_KTR})
         figures.figure7(res7, sv, limits, figures.FIG7_KTR, args.n_online, f7)
         print(f"Fig. 7 (K_TR = {figures.FIG7_KTR:.2f}, its own run sampled every {figures.FIG7_INTERVAL} s) -> "
-              f"{os.path.relpath(f7)}")
+              f"{shown}")
     return 0
 
 

@@ -32,3 +32,16 @@ def test_tactical_diameter_from_the_continued_run_and_both_figures(fmu_path, tmp
         png = tmp_path / name
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 50_000, name
     assert "Fig. 6 (K_TR = 0.15, 0.20)" in text
+
+
+def test_a_run_off_the_defaults_does_not_overwrite_the_main_jobs_files(fmu_path, tmp_path, capsys):
+    """--n-online 1 (and --stop-T) name the run's files: the main job's maneuver_KTR_0.15.csv stays."""
+    fmu, main_csv = str(fmu_path), tmp_path / "maneuver_KTR_0.15.csv"
+    main_csv.write_text("the main job's\n")
+    assert maneuver.main(["--ktr", "0.15", "--n-online", "1", "--stop-T", "40", "--no-plots",
+                          "--out", str(tmp_path), "--fmu", fmu]) == 0
+    text = capsys.readouterr().out
+    own = tmp_path / "maneuver_KTR_0.15_sets1_T40.csv"
+    assert main_csv.read_text() == "the main job's\n"
+    assert own.read_text().startswith("time,") and f"-> {os.path.relpath(own)}\n" in text
+    assert maneuver.run_tag(maneuver.parser().parse_args([])) == ""
