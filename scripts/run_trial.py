@@ -8,9 +8,15 @@ its switching located by the integrator), thruster-turn (bow thruster only, from
 rest), sway (both tunnel thrusters and the pods athwartships), crash-stop (full ahead to full astern
 with the four-quadrant propeller, propeller.four_quadrant = true). Every run prints the indicators computed inside the FMU (maneuver.*
 outputs) and from the sampled track, the IMO MSC.137(76) criteria and the electrical report, and
-writes <out>/trial_<maneuver>.csv, <out>/trial_<maneuver>_track.png (track, ship outlines,
-indicators) and <out>/trial_<maneuver>_time.png (time histories). --json prints only one JSON
-object of the indicators (ship lengths and degrees; null where not applicable or not reached).
+writes <out>/<run>.csv, <out>/<run>_track.png (track, ship outlines, indicators) and
+<out>/<run>_time.png (time histories), <run> naming the run:
+trial_<vessel>_<maneuver>[_<angle>_<side>][_ktr<K_TR>][_sets<n>][_alpha<a>] (angle for turning and
+zigzag, side for turning, zigzag, thruster-turn and sway; K_TR where given and for paper; sets where
+not 2), and prints the path of every file it wrote. --json prints only one JSON object: the
+indicators (ship lengths and degrees; null where not applicable or not reached), "imo" (the
+MSC.137(76) criteria and verdicts), "published" (kvlcc2: the comparison with the published
+results) and "files" (the CSV and PNG files it wrote, as without --json).
+paper runs at the main job's K_TR = 0.15 (scripts/run-maneuver's Fig. 7 run) unless --ktr is given.
 
 Vessels (--vessel, docs/mmg.md §4): example (the paper's Arcticaborg, L = 65.1 m, two pods: it
 steers by the pods' azimuth; outside the scope of MSC.137(76), its verdicts are informative) and
@@ -43,6 +49,10 @@ VESSELS = {"example": 0, "kvlcc2": 1}
 # fitted over its last 40 %), the zig-zag run its second overshoot.
 VESSEL_RUNS = {"kvlcc2": {"approach": 60.0, "turning": 3000.0, "zigzag": 1200.0}}
 APPROACH_S = 60.0
+# the paper's variant, the main job's (scripts/run-maneuver, figures.FIG7_KTR): the default K_TR of --maneuver paper
+PAPER_KTR = 0.15
+DEFAULT_ANGLE = {"turning": 35.0, "zigzag": 10.0}
+SIDED = ("turning", "zigzag", "thruster-turn", "sway")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -61,7 +71,7 @@ def parser() -> argparse.ArgumentParser:
                          "rudder angle and heading change of the zig-zag (deg, default 10 = the 10/10 test; 20 = 20/20)")
     ap.add_argument("--side", choices=("starboard", "port"), default="starboard",
                     help="side of the (first) turn or of the sway (default starboard)")
-    ap.add_argument("--ktr", type=float, default=None, help="plant.K_TR, bow thruster share (default: the FMU's)")
+    ap.add_argument("--ktr", type=float, default=None, help="plant.K_TR, bow thruster share (default: paper 0.15 as the main job; others the FMU's)")
     ap.add_argument("--n-online", type=int, choices=(1, 2), default=2, help="generator sets on the bus (default 2)")
     ap.add_argument("--approach", type=float, default=None,
                     help="straight approach before maneuver.start (s; turning, zigzag and crash-stop; default 60: "
@@ -74,7 +84,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--fmu", default=os.path.join(REPO, "target", "fmu", "ElectricShip.fmu"),
                     help="the FMU (default target/fmu/ElectricShip.fmu)")
     ap.add_argument("--no-plots", action="store_true", help="write no PNG files")
-    ap.add_argument("--json", action="store_true", help="print only the indicators as one JSON object")
+    ap.add_argument("--json", action="store_true", help="print only one JSON object: the indicators, the IMO verdicts, the "
+                    "published-results comparison (kvlcc2) and the files written")
     return ap
 
 
@@ -156,7 +167,7 @@ def run(args):
     length, v0, pd_max, by_rudder = particulars(args.fmu, vessel)
     approach, duration = vessel_defaults(args)
     trial = st.build(args.maneuver, length=length, v0=v0, pd_max=pd_max, angle_deg=args.angle, side=args.side,
-                     alpha=args.alpha, approach_s=approach, duration_s=duration, k_tr=args.ktr,
+                     alpha=args.alpha, approach_s=approach, duration_s=duration, k_tr=k_tr_of(args),
                      n_online=args.n_online, steer="rudder" if by_rudder else "pods")
     trial.starts.update(vessel)
     outputs = SHIP + MAN + [n for n in scenarios.ELECTRICAL + MORE if n in names]
@@ -164,6 +175,46 @@ def run(args):
                             output_interval=args.interval, start_values=trial.starts, input=trial.table,
                             output=outputs, validate=False)
     return trial, res, md, length, v0
+
+
+def k_tr_of(args) -> float | None:
+    """--ktr, or for the paper's maneuver the main job's PAPER_KTR; None: the FMU's own."""
+    if args.ktr is None and args.maneuver == "paper":
+        return PAPER_KTR
+    return args.ktr
+
+
+def run_name(args) -> str:
+    """The files' stem: trial_<vessel>_<maneuver>[_<angle>_<side>][_ktr<k>][_sets<n>][_alpha<a>]."""
+    parts = ["trial", args.vessel, args.maneuver]
+    if args.maneuver in DEFAULT_ANGLE:
+        parts.append(f"{args.angle if args.angle is not None else DEFAULT_ANGLE[args.maneuver]:g}")
+    if args.maneuver in SIDED:
+        parts.append(args.side)
+    k = k_tr_of(args)
+    parts += [f"ktr{k:g}"] if k is not None else []
+    parts += [f"sets{args.n_online}"] if args.n_online != 2 else []
+    parts += [f"alpha{args.alpha:g}"] if args.alpha is not None else []
+    return "_".join(parts)
+
+
+def wrote(path: str, existed: bool) -> str:
+    return os.path.relpath(path) + (" (replaced the earlier file of this run)" if existed else "")
+
+
+def write_files(trial, res, md, length, fmu_ind, args) -> list[str]:
+    """The run's CSV and (without --no-plots) PNG files; returns their paths."""
+    import trial_plots
+    import trials
+
+    os.makedirs(args.out, exist_ok=True)
+    stem = os.path.join(args.out, run_name(args))
+    paths = [stem + ".csv"] + ([] if args.no_plots else [stem + "_track.png", stem + "_time.png"])
+    existed = {p: os.path.exists(p) for p in paths}
+    trials.write_table(paths[0], res)
+    if not args.no_plots:
+        trial_plots.plot(trial, res, md, length, fmu_ind, paths[1], paths[2])
+    return [wrote(p, existed[p]) for p in paths]
 
 
 def track_json(trial, res, length: float) -> dict:
@@ -284,22 +335,30 @@ def main(argv=None) -> int:
     trial, res, md, length, v0 = run(args)
     fmu_ind = fmu_indicators(res[-1], length)
     if args.json:
-        print(json.dumps(applicable(trial, fmu_ind)))
+        files = write_files(trial, res, md, length, fmu_ind, args)
+        print(json.dumps(json_object(trial, fmu_ind, length, v0, args, files)))
         return 0
     trk_ind = track_json(trial, res, length)
     for line in report(trial, res, md, length, v0, fmu_ind, trk_ind, args):
         print(line)
-    os.makedirs(args.out, exist_ok=True)
-    import trial_plots
-    import trials
-
-    csv_path = os.path.join(args.out, f"trial_{trial.name}.csv")
-    trials.write_table(csv_path, res)
-    print(f"CSV -> {os.path.relpath(csv_path)}")
-    if not args.no_plots:
-        for p in trial_plots.plot(trial, res, md, length, fmu_ind, args.out):
-            print(f"PNG -> {os.path.relpath(p)}")
+    for p in write_files(trial, res, md, length, fmu_ind, args):
+        print(f"{'CSV' if p.split()[0].endswith('.csv') else 'PNG'} -> {p}")
     return 0
+
+
+def json_object(trial, fmu_ind, length, v0, args, files) -> dict:
+    """--json's object: the indicators (JSON_KEYS), "imo" (criteria and verdicts), "published"
+    (kvlcc2: the report's comparison lines; [] where none is tabulated) and "files"."""
+    import standard_trials as st
+
+    out = applicable(trial, fmu_ind)
+    out["imo"] = st.imo_verdicts(fmu_ind, trial.name, trial.info.get("angle_deg"), length, v0)
+    if args.vessel == "kvlcc2":
+        import kvlcc2_published
+
+        out["published"] = [ln.strip() for ln in kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)]
+    out["files"] = [p.split()[0] for p in files]
+    return out
 
 
 if __name__ == "__main__":

@@ -256,6 +256,31 @@ def imo_lines(ind: dict, maneuver: str, angle_deg: float | None, length: float, 
     lim = imo_limits(length, speed)
     tag = (f" [in scope: L = {length:.0f} m >= 100 m, MSC.137(76) §1.2]" if in_scope(length) else
            " [informative: L < 100 m, outside the scope of MSC.137(76) §1.2]")
+    rows = imo_rows(ind, maneuver, angle_deg, lim)
+    if not rows:
+        return ["IMO MSC.137(76): no criterion applies to this maneuver"]
+    lines = [f"IMO MSC.137(76) criteria (L/V = {lim['L_over_V_s']:.2f} s){tag}"]
+    for name, v, limit, unit in rows:
+        if v is None:
+            lines.append(f"  {name}: not reached in the run (limit {limit:.2f} {unit})")
+        else:
+            ok = "meets" if v <= limit else "EXCEEDS"
+            lines.append(f"  {name}: {v:.2f} {unit} {ok} the limit {limit:.2f} {unit}")
+    return lines
+
+
+def imo_verdicts(ind: dict, maneuver: str, angle_deg: float | None, length: float, speed: float) -> dict:
+    """The criteria of imo_lines as scripts/run-trial --json gives them: in_scope (MSC.137(76) §1.2),
+    L/V (s) and per criterion value, limit, unit and verdict ("meets", "exceeds", "not reached")."""
+    lim = imo_limits(length, speed)
+    crit = [{"criterion": name, "value": v, "limit": limit, "unit": unit,
+             "verdict": "not reached" if v is None else "meets" if v <= limit else "exceeds"}
+            for name, v, limit, unit in imo_rows(ind, maneuver, angle_deg, lim)]
+    return {"in_scope": in_scope(length), "L_over_V_s": lim["L_over_V_s"], "criteria": crit}
+
+
+def imo_rows(ind: dict, maneuver: str, angle_deg: float | None, lim: dict) -> list[tuple]:
+    """(criterion, indicator or None, limit, unit) of the maneuver under MSC.137(76) §5.2."""
     rows = []
     if maneuver == "turning":
         rows += [("advance", ind["advance_L"], lim["advance_L"], "L"),
@@ -268,13 +293,4 @@ def imo_lines(ind: dict, maneuver: str, angle_deg: float | None, length: float, 
             rows += [("20/20 first overshoot", ind["overshoot1_deg"], lim["overshoot1_20_deg"], "deg")]
     elif maneuver == "crash-stop":
         rows += [("head reach", ind["head_reach_L"], lim["head_reach_L"], "L")]
-    if not rows:
-        return ["IMO MSC.137(76): no criterion applies to this maneuver"]
-    lines = [f"IMO MSC.137(76) criteria (L/V = {lim['L_over_V_s']:.2f} s){tag}"]
-    for name, v, limit, unit in rows:
-        if v is None:
-            lines.append(f"  {name}: not reached in the run (limit {limit:.2f} {unit})")
-        else:
-            ok = "meets" if v <= limit else "EXCEEDS"
-            lines.append(f"  {name}: {v:.2f} {unit} {ok} the limit {limit:.2f} {unit}")
-    return lines
+    return rows

@@ -4,7 +4,6 @@ levels; speeds; currents; bus voltage and frequency with the relays' settings)."
 from __future__ import annotations
 
 import math
-import os
 
 if __name__ == "__main__":
     import venv_python
@@ -156,9 +155,8 @@ def time_figure(trial, res, md, length: float, path: str) -> None:
     plt.close(fig)
 
 
-def plot(trial, res, md, length: float, ind: dict, out: str) -> list[str]:
-    p1 = os.path.join(out, f"trial_{trial.name}_track.png")
-    p2 = os.path.join(out, f"trial_{trial.name}_time.png")
+def plot(trial, res, md, length: float, ind: dict, p1: str, p2: str) -> list[str]:
+    """Draws the track figure to `p1` and the time histories to `p2` (scripts/run-trial names them by the run)."""
     track_figure(trial, res, md, length, ind, p1)
     time_figure(trial, res, md, length, p2)
     return [p1, p2]

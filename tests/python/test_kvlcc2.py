@@ -149,12 +149,24 @@ def test_the_drive_holds_the_self_propulsion_rpm_through_the_turn(turning):
         assert res["ship.speed"][-1] / res["ship.speed"][i0] < 0.6
 
 
-def test_run_trial_prints_the_kvlcc2_indicators_as_json(fmu_path):
+def test_run_trial_prints_the_kvlcc2_indicators_as_json(fmu_path, tmp_path):
+    """--json keeps the IMO verdicts (in scope for the 320 m tanker) and the published-results
+    comparison, and names the CSV it wrote."""
     script = str(ROOT / "scripts" / "run_trial.py")
     out = subprocess.run([sys.executable, script, "--vessel", "kvlcc2", "--maneuver", "zigzag", "--angle", "10",
-                          "--json", "--fmu", str(fmu_path)], capture_output=True, text=True, check=True).stdout
+                          "--json", "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)],
+                         capture_output=True, text=True, check=True, cwd=str(tmp_path)).stdout
     r = json.loads(out)
-    assert list(r) == list(run_trial.JSON_KEYS) and math.isfinite(r["overshoot2_deg"]) and r["advance_L"] is None
+    assert list(r) == list(run_trial.JSON_KEYS) + ["imo", "published", "files"]
+    assert math.isfinite(r["overshoot2_deg"]) and r["advance_L"] is None
+    assert r["imo"]["in_scope"] is True
+    assert [(c["criterion"], c["value"]) for c in r["imo"]["criteria"]] == [
+        ("10/10 first overshoot", r["overshoot1_deg"]), ("10/10 second overshoot", r["overshoot2_deg"])]
+    assert all(c["verdict"] in ("meets", "exceeds") for c in r["imo"]["criteria"])
+    assert r["published"][0].startswith("published KVLCC2 results")
+    assert any(ln.startswith("overshoot2_deg") and "MMG" in ln for ln in r["published"]), r["published"]
+    assert r["files"] == ["trial_kvlcc2_zigzag_10_starboard.csv"]
+    assert (tmp_path / "trial_kvlcc2_zigzag_10_starboard.csv").is_file()
     bad = subprocess.run([sys.executable, script, "--vessel", "kvlcc2", "--maneuver", "crash-stop", "--json",
                           "--fmu", str(fmu_path)], capture_output=True, text=True)
     assert bad.returncode != 0 and "turning and zigzag only" in bad.stderr

@@ -8,6 +8,7 @@ undeclared vessel is refused with its reason."""
 from __future__ import annotations
 
 import json
+import os
 import math
 import subprocess
 import sys
@@ -138,17 +139,61 @@ def test_zigzag_indicators_do_not_depend_on_the_communication_step(fmu_path, md)
     assert a["maneuver.zigzag_switches"] == b["maneuver.zigzag_switches"]
 
 
-def test_json_prints_exactly_the_agreed_keys(fmu_path, capsys):
+def test_json_prints_the_agreed_keys_the_imo_verdicts_and_the_files_it_wrote(fmu_path, tmp_path, capsys):
     rc = run_trial.main(["--maneuver", "zigzag", "--json", "--approach", "150", "--duration", "100",
-                         "--fmu", str(fmu_path)])
+                         "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)])
     assert rc == 0
     d = json.loads(capsys.readouterr().out)
-    assert list(d) == JSON_KEYS
+    assert list(d) == JSON_KEYS + ["imo", "files"]
     assert d["overshoot1_deg"] > 0 and d["advance_L"] is None and d["stop_time_s"] is None
+    # the 10/10 criteria, informative for the 65.1 m vessel, with the verdict of each
+    assert d["imo"]["in_scope"] is False
+    crit = {c["criterion"]: c for c in d["imo"]["criteria"]}
+    assert list(crit) == ["10/10 first overshoot", "10/10 second overshoot"]
+    first = crit["10/10 first overshoot"]
+    assert first["value"] == d["overshoot1_deg"]
+    assert first["verdict"] == ("meets" if first["value"] <= first["limit"] else "exceeds")
+    csv = tmp_path / "trial_example_zigzag_10_starboard.csv"
+    assert d["files"] == [os.path.relpath(csv)] and csv.read_text().startswith("time,")
     rc = run_trial.main(["--maneuver", "crash-stop", "--json", "--approach", "150", "--duration", "60",
-                         "--fmu", str(fmu_path)])
+                         "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)])
     d = json.loads(capsys.readouterr().out)
-    assert list(d) == JSON_KEYS and d["head_reach_L"] > 0 and d["stop_time_s"] > 0 and d["overshoot1_deg"] is None
+    assert list(d)[:len(JSON_KEYS)] == JSON_KEYS and d["head_reach_L"] > 0 and d["stop_time_s"] > 0 and d["overshoot1_deg"] is None
+    assert [c["criterion"] for c in d["imo"]["criteria"]] == ["head reach"]
+    assert d["files"] == [os.path.relpath(tmp_path / "trial_example_crash-stop.csv")]
+
+
+def test_every_run_writes_its_own_files_and_says_which(fmu_path, tmp_path, capsys):
+    """The 10/10 and the 20/20 zig-zag (and a one-set run) no longer share out/trial_zigzag.*; a
+    rerun of the same run says that it replaced its file."""
+    short = ["--maneuver", "zigzag", "--approach", "30", "--duration", "40", "--out", str(tmp_path),
+             "--fmu", str(fmu_path)]
+    for extra in ([], ["--angle", "20", "--side", "port"], ["--n-online", "1", "--alpha", "0.5", "--ktr", "0.2"]):
+        assert run_trial.main(short + extra + (["--no-plots"] if extra else [])) == 0
+    text = capsys.readouterr().out
+    names = ["trial_example_zigzag_10_starboard", "trial_example_zigzag_20_port",
+             "trial_example_zigzag_10_starboard_ktr0.2_sets1_alpha0.5"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        [n + ".csv" for n in names] + [names[0] + "_track.png", names[0] + "_time.png"])
+    for n in names:
+        assert f"CSV -> {os.path.relpath(tmp_path / (n + '.csv'))}\n" in text, n
+    png = tmp_path / (names[0] + "_track.png")
+    assert f"PNG -> {os.path.relpath(png)}" in text and png.read_bytes()[:4] == b"\x89PNG"
+    assert "replaced" not in text
+    assert run_trial.main(short + ["--no-plots"]) == 0
+    assert "(replaced the earlier file of this run)" in capsys.readouterr().out
+
+
+def test_the_paper_maneuver_runs_at_the_main_jobs_k_tr(fmu_path, tmp_path, capsys):
+    """--maneuver paper at K_TR = 0.15 as scripts/run-maneuver (the FMU's own default is 0.046):
+    D_C the calibrated 4.0 L of the main job, and its files named by it."""
+    assert run_trial.main(["--maneuver", "paper", "--json", "--no-plots", "--out", str(tmp_path),
+                           "--fmu", str(fmu_path)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert abs(d["turning_diameter_L"] - 4.0) < 0.05, d
+    assert d["files"] == [os.path.relpath(tmp_path / "trial_example_paper_ktr0.15.csv")]
+    _, trial, _ = run_trial.indicators(["--maneuver", "paper", "--ktr", "0.2", "--fmu", str(fmu_path)])
+    assert trial.starts["plant.K_TR"] == 0.2
 
 
 def test_crash_stop_reverses_the_motors_and_stops_the_ship_without_trip_or_reverse_power(runs, md):
