@@ -11,7 +11,8 @@ outputs) and from the sampled track, the IMO MSC.137(76) criteria and the electr
 writes <out>/<run>.csv, <out>/<run>_track.png (track, ship outlines, indicators) and
 <out>/<run>_time.png (time histories), <run> naming the run:
 trial_<vessel>_<maneuver>[_<angle>_<side>][_ktr<K_TR>][_sets<n>][_alpha<a>] (angle for turning and
-zigzag, side for turning, zigzag, thruster-turn and sway; K_TR where given and for paper; sets where
+zigzag, side for paper (its thruster's side), turning, zigzag, thruster-turn
+and sway; K_TR where given and for paper; sets where
 not 2), and prints the path of every file it wrote. --json prints only one JSON object: the
 indicators (ship lengths and degrees; null where not applicable or not reached), "imo" (the
 MSC.137(76) criteria and verdicts), "published" (kvlcc2: the comparison with the published
@@ -52,7 +53,7 @@ APPROACH_S = 60.0
 # the paper's variant, the main job's (scripts/run-maneuver, figures.FIG7_KTR): the default K_TR of --maneuver paper
 PAPER_KTR = 0.15
 DEFAULT_ANGLE = {"turning": 35.0, "zigzag": 10.0}
-SIDED = ("turning", "zigzag", "thruster-turn", "sway")
+SIDED = ("paper", "turning", "zigzag", "thruster-turn", "sway")  # --side changes the run
 
 
 def parser() -> argparse.ArgumentParser:

@@ -191,7 +191,7 @@ def test_the_paper_maneuver_runs_at_the_main_jobs_k_tr(fmu_path, tmp_path, capsy
                            "--fmu", str(fmu_path)]) == 0
     d = json.loads(capsys.readouterr().out)
     assert abs(d["turning_diameter_L"] - 4.0) < 0.05, d
-    assert d["files"] == [os.path.relpath(tmp_path / "trial_example_paper_ktr0.15.csv")]
+    assert d["files"] == [os.path.relpath(tmp_path / "trial_example_paper_starboard_ktr0.15.csv")]
     _, trial, _ = run_trial.indicators(["--maneuver", "paper", "--ktr", "0.2", "--fmu", str(fmu_path)])
     assert trial.starts["plant.K_TR"] == 0.2
 
