@@ -17,7 +17,8 @@ not 2), and prints the path of every file it wrote. --json prints only one JSON 
 indicators (ship lengths and degrees; null where not applicable or not reached), "imo" (the
 MSC.137(76) criteria and verdicts), "published" (kvlcc2: the comparison with the published
 results) and "files" (the CSV and PNG files it wrote, as without --json).
-paper runs at the main job's K_TR = 0.15 (scripts/run-maneuver's Fig. 7 run) unless --ktr is given.
+paper runs at the main job's K_TR = 0.15 (scripts/run-maneuver's Fig. 7 run) unless --ktr is given,
+to T = 65 as the main job's continued run (its tactical diameter; D_C over 30 <= T <= 40).
 
 Vessels (--vessel, docs/mmg.md §4): example (the paper's Arcticaborg, L = 65.1 m, two pods: it
 steers by the pods' azimuth; outside the scope of MSC.137(76), its verdicts are informative) and
@@ -52,6 +53,8 @@ VESSEL_RUNS = {"kvlcc2": {"approach": 60.0, "turning": 3000.0, "zigzag": 1200.0}
 APPROACH_S = 60.0
 # the paper's variant, the main job's (scripts/run-maneuver, figures.FIG7_KTR): the default K_TR of --maneuver paper
 PAPER_KTR = 0.15
+# ... and its run continued (inputs held) to the main job's --stop-T for the tactical diameter (180 deg after T = 40)
+PAPER_STOP_T = 65.0
 DEFAULT_ANGLE = {"turning": 35.0, "zigzag": 10.0}
 SIDED = ("paper", "turning", "zigzag", "thruster-turn", "sway")  # --side changes the run
 
@@ -79,7 +82,8 @@ def parser() -> argparse.ArgumentParser:
                          "they start at their approach speed, vessel.u_start with init.steady)")
     ap.add_argument("--duration", type=float, default=None,
                     help="run after maneuver.start (s; default turning 600, zigzag 300, thruster-turn 600, sway 300; "
-                         "kvlcc2: turning 3000, zigzag 1200)")
+                         "kvlcc2: turning 3000, zigzag 1200; paper: from T = 15 to T = 65, the main job's run continued for "
+                         "the tactical diameter, D_C fitted over 30 <= T <= 40)")
     ap.add_argument("--interval", type=float, default=0.5, help="communication step (s, default 0.5)")
     ap.add_argument("--out", default=os.path.join(REPO, "out"), help="directory of the CSV and PNG files (default out/)")
     ap.add_argument("--fmu", default=os.path.join(REPO, "target", "fmu", "ElectricShip.fmu"),
@@ -167,6 +171,10 @@ def run(args):
     vessel = {"vessel.preset": VESSELS[args.vessel]} if "vessel.preset" in names else {}
     length, v0, pd_max, by_rudder = particulars(args.fmu, vessel)
     approach, duration = vessel_defaults(args)
+    if args.maneuver == "paper" and duration is None:
+        import trials
+
+        duration = (PAPER_STOP_T - trials.T_THRUSTER) * length / v0
     trial = st.build(args.maneuver, length=length, v0=v0, pd_max=pd_max, angle_deg=args.angle, side=args.side,
                      alpha=args.alpha, approach_s=approach, duration_s=duration, k_tr=k_tr_of(args),
                      n_online=args.n_online, steer="rudder" if by_rudder else "pods")

@@ -99,8 +99,11 @@ def build(maneuver: str, *, length: float, v0: float, pd_max: float = 1.0, angle
         tab["plant.n_online"] = n_online
         tab["bowThruster.pitch_set"] *= sgn
         t_s = trials.T_THRUSTER * tb
+        # duration_s: continued past the paper's T = 40 with the inputs held (as scripts/run-maneuver --stop-T)
+        stop = trials.T_END * tb if duration_s is None else max(trials.T_END * tb, t_s + duration_s)
+        tab[-1]["time"] = max(float(tab[-1]["time"]), stop)
         return Trial("paper", "the paper's maneuver (bow thruster at T = 15, alpha 0.3)", tab, starts,
-                     trials.T_END * tb, t_s, ("advance_L", "transfer_L", "tactical_diameter_L", "turning_diameter_L"))
+                     stop, t_s, ("advance_L", "transfer_L", "tactical_diameter_L", "turning_diameter_L"))
     if maneuver == "turning":
         a = math.radians(35.0 if angle_deg is None else angle_deg)
         dur = 600.0 if duration_s is None else duration_s

@@ -185,12 +185,19 @@ def test_every_run_writes_its_own_files_and_says_which(fmu_path, tmp_path, capsy
 
 
 def test_the_paper_maneuver_runs_at_the_main_jobs_k_tr(fmu_path, tmp_path, capsys):
-    """--maneuver paper at K_TR = 0.15 as scripts/run-maneuver (the FMU's own default is 0.046):
-    D_C the calibrated 4.0 L of the main job, and its files named by it."""
+    """--maneuver paper at K_TR = 0.15 as scripts/run-maneuver (the FMU's own default is 0.046), to
+    T = 65: D_C the calibrated 4.0 L and the indicators of the main job, and its files named by it."""
     assert run_trial.main(["--maneuver", "paper", "--json", "--no-plots", "--out", str(tmp_path),
                            "--fmu", str(fmu_path)]) == 0
     d = json.loads(capsys.readouterr().out)
     assert abs(d["turning_diameter_L"] - 4.0) < 0.05, d
+    # run on to T = 65 as the main job's continued run: its tactical diameter, advance and transfer
+    import maneuver
+
+    res, length, _ = maneuver.run(str(fmu_path), 0.15, stop_T=65.0)
+    for key, n in (("tactical_diameter_L", "maneuver.tactical_diameter"), ("advance_L", "maneuver.advance"),
+                   ("transfer_L", "maneuver.transfer")):
+        assert abs(d[key] - float(res[n][-1]) / length) < 1e-6, (key, d[key])
     assert d["files"] == [os.path.relpath(tmp_path / "trial_example_paper_starboard_ktr0.15.csv")]
     _, trial, _ = run_trial.indicators(["--maneuver", "paper", "--ktr", "0.2", "--fmu", str(fmu_path)])
     assert trial.starts["plant.K_TR"] == 0.2
