@@ -207,12 +207,9 @@ def run_name(args) -> str:
     return "_".join(parts)
 
 
-def wrote(path: str, existed: bool) -> str:
-    return os.path.relpath(path) + (" (replaced the earlier file of this run)" if existed else "")
-
-
 def write_files(trial, res, md, length, fmu_ind, args) -> list[str]:
-    """The run's CSV and (without --no-plots) PNG files; returns their paths."""
+    """The run's CSV and (without --no-plots) PNG files; returns [(path relative to the working
+    directory, whether it replaced a file of the same name)]."""
     import trial_plots
     import trials
 
@@ -223,7 +220,7 @@ def write_files(trial, res, md, length, fmu_ind, args) -> list[str]:
     trials.write_table(paths[0], res)
     if not args.no_plots:
         trial_plots.plot(trial, res, md, length, fmu_ind, paths[1], paths[2])
-    return [wrote(p, existed[p]) for p in paths]
+    return [(os.path.relpath(p), existed[p]) for p in paths]
 
 
 def track_json(trial, res, length: float) -> dict:
@@ -350,8 +347,8 @@ def main(argv=None) -> int:
     trk_ind = track_json(trial, res, length)
     for line in report(trial, res, md, length, v0, fmu_ind, trk_ind, args):
         print(line)
-    for p in write_files(trial, res, md, length, fmu_ind, args):
-        print(f"{'CSV' if p.split()[0].endswith('.csv') else 'PNG'} -> {p}")
+    for p, replaced in write_files(trial, res, md, length, fmu_ind, args):
+        print(f"{'CSV' if p.endswith('.csv') else 'PNG'} -> {p}" + (" (replaced the earlier file of this run)" if replaced else ""))
     return 0
 
 
@@ -366,7 +363,7 @@ def json_object(trial, fmu_ind, length, v0, args, files) -> dict:
         import kvlcc2_published
 
         out["published"] = [ln.strip() for ln in kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)]
-    out["files"] = [p.split()[0] for p in files]
+    out["files"] = [p for p, _ in files]
     return out
 
 
