@@ -96,6 +96,44 @@ fn norm<const N: usize>(f: &[f64; N], unknown: &[bool; N]) -> f64 {
     (0..N).filter(|&j| unknown[j]).map(|j| f[j] * f[j]).sum::<f64>().sqrt()
 }
 
+/// The start of both methods: the unknowns' indices, `f(t, y)` and the report with its first
+/// residual (one right-hand side).
+fn start<S: System<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    unknown: &[bool; N],
+) -> Result<(Vec<usize>, [f64; N], Report), Failure> {
+    let idx: Vec<usize> = (0..N).filter(|&j| unknown[j]).collect();
+    let mut f = [0.0; N];
+    sys.rhs(t, y, &mut f).map_err(Failure::Rhs)?;
+    let (r0, w0) = max_residual(&f, unknown)?;
+    let rep = Report { residual_start: r0, worst_start: w0, residual: r0, n_rhs: 1, ..Report::default() };
+    Ok((idx, f, rep))
+}
+
+/// The step `Δ` of both methods on the unknowns `idx`: `(shift·I − J) Δ = f`, with `J` the
+/// forward-difference Jacobian at `(t, y)` (`f = f(t, y)`; `jac` its storage) — the Newton
+/// step for `shift` = 0, the continuation's for `shift` = 1/δ. `iteration` names a singular
+/// matrix.
+#[allow(clippy::too_many_arguments)]
+fn reduced_step<S: System<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    f: &[f64; N],
+    idx: &[usize],
+    shift: f64,
+    jac: &mut [[f64; N]; N],
+    rep: &mut Report,
+) -> Result<nalgebra::DVector<f64>, Failure> {
+    super::fdjac::columns_fd(sys, t, y, f, jac, &mut rep.n_rhs).map_err(Failure::Rhs)?;
+    let m = idx.len();
+    let a = nalgebra::DMatrix::from_fn(m, m, |r, c| if r == c { shift } else { 0.0 } - jac[idx[r]][idx[c]]);
+    let b = nalgebra::DVector::from_fn(m, |r, _| f[idx[r]]);
+    a.lu().solve(&b).ok_or(Failure::Singular { iteration: rep.iterations })
+}
+
 /// Solves `f_j(t, y) = 0` for the components `j` with `unknown[j]`, starting from `y` (the
 /// others are held): the damped Newton method ([`newton`]); where it fails from this start
 /// (a limiter saturated at the start leaves a row of the Jacobian zero: no useful direction),
@@ -140,14 +178,7 @@ pub fn continuation<S: System<N>, const N: usize>(
     unknown: &[bool; N],
     s: &Settings,
 ) -> Result<Report, Failure> {
-    let idx: Vec<usize> = (0..N).filter(|&j| unknown[j]).collect();
-    let m = idx.len();
-    let mut f = [0.0; N];
-    let mut rep = Report::default();
-    rep.n_rhs += 1;
-    sys.rhs(t, y, &mut f).map_err(Failure::Rhs)?;
-    let (r0, w0) = max_residual(&f, unknown)?;
-    (rep.residual_start, rep.worst_start, rep.residual) = (r0, w0, r0);
+    let (idx, mut f, mut rep) = start(sys, t, y, unknown)?;
     let mut jac = Box::new([[0.0; N]; N]);
     let mut dt = PTC_DT0;
     let mut n_old = norm(&f, unknown);
@@ -157,10 +188,7 @@ pub fn continuation<S: System<N>, const N: usize>(
             return Err(Failure::NotConverged { residual, worst });
         }
         rep.iterations += 1;
-        super::fdjac::columns_fd(sys, t, y, &f, &mut jac, &mut rep.n_rhs).map_err(Failure::Rhs)?;
-        let a = nalgebra::DMatrix::from_fn(m, m, |r, c| if r == c { 1.0 / dt } else { 0.0 } - jac[idx[r]][idx[c]]);
-        let b = nalgebra::DVector::from_fn(m, |r, _| f[idx[r]]);
-        let dy = a.lu().solve(&b).ok_or(Failure::Singular { iteration: rep.iterations })?;
+        let dy = reduced_step(sys, t, y, &f, &idx, 1.0 / dt, &mut jac, &mut rep)?;
         for (r, &j) in idx.iter().enumerate() {
             y[j] += dy[r];
         }
@@ -183,17 +211,11 @@ pub fn newton<S: System<N>, const N: usize>(
     unknown: &[bool; N],
     s: &Settings,
 ) -> Result<Report, Failure> {
-    let idx: Vec<usize> = (0..N).filter(|&j| unknown[j]).collect();
-    let m = idx.len();
-    let mut f = [0.0; N];
-    let mut rep = Report::default();
+    let (idx, mut f, mut rep) = start(sys, t, y, unknown)?;
     let rhs = |y: &[f64; N], f: &mut [f64; N], n: &mut u64| {
         *n += 1;
         sys.rhs(t, y, f).map_err(Failure::Rhs)
     };
-    rhs(y, &mut f, &mut rep.n_rhs)?;
-    let (r0, w0) = max_residual(&f, unknown)?;
-    (rep.residual_start, rep.worst_start, rep.residual) = (r0, w0, r0);
     let mut jac = Box::new([[0.0; N]; N]);
     let mut trial = [0.0; N];
     let mut ft = [0.0; N];
@@ -203,10 +225,8 @@ pub fn newton<S: System<N>, const N: usize>(
             return Err(Failure::NotConverged { residual, worst });
         }
         rep.iterations += 1;
-        super::fdjac::columns_fd(sys, t, y, &f, &mut jac, &mut rep.n_rhs).map_err(Failure::Rhs)?;
-        let a = nalgebra::DMatrix::from_fn(m, m, |r, c| jac[idx[r]][idx[c]]);
-        let b = nalgebra::DVector::from_fn(m, |r, _| -f[idx[r]]);
-        let dy = a.lu().solve(&b).ok_or(Failure::Singular { iteration: rep.iterations })?;
+        // J Δ = −f as (0·I − J) Δ = f: the same pivots and, negation being exact, the same Δ
+        let dy = reduced_step(sys, t, y, &f, &idx, 0.0, &mut jac, &mut rep)?;
         let n0 = norm(&f, unknown);
         let mut lambda = 1.0;
         let mut halvings = 0;
