@@ -13,18 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef void *fmi2Component;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Status;
-typedef void (*logger_t)(void *, const char *, fmi2Status, const char *, const char *, ...);
-typedef struct {
-    logger_t logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(void *, fmi2Status);
-    void *componentEnvironment;
-} fmi2CallbackFunctions;
+#include "fmi2_types.h"
 
 enum { OK = 0, WARNING = 1, DISCARD = 2, ERROR = 3 };
 

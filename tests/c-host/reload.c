@@ -14,17 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-typedef void *fmi2Component;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Status;
-typedef void (*logger_t)(void *, const char *, fmi2Status, const char *, const char *, ...);
-typedef struct {
-    logger_t logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(void *, fmi2Status);
-    void *componentEnvironment;
-} fmi2CallbackFunctions;
+#include "fmi2_types.h"
 
 static void logger(void *env, const char *name, fmi2Status status, const char *category, const char *fmt, ...) {
     (void)env; (void)name; (void)status; (void)category; (void)fmt;
