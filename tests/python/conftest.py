@@ -273,5 +273,20 @@ def status_of(call, *args) -> int:
     return OK
 
 
+def refused_and_recovered(sim, log, name: str, value: float, message: str) -> None:
+    """Setting the Real `name` to `value` is refused: fmi2Error, logged (on `log`, a
+    LogRecorder) with `message`; the held input is unchanged; and the instance is brought back
+    from an FMU state saved before (FMI 2.0: after fmi2Error only that, a reset or freeing it),
+    ready for the caller to go on with the run."""
+    before = sim.get(name)
+    state = sim.slave.getFMUstate()
+    assert status_of(sim.slave.setReal, [sim.vr(name)], [value]) == ERROR
+    errors = [r[3] for r in log.with_status(ERROR)]
+    assert any(message in e for e in errors), errors
+    assert sim.get(name) == before
+    sim.slave.setFMUstate(state)
+    sim.slave.freeFMUstate(state)
+
+
 def finite(x) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)

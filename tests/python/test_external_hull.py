@@ -30,7 +30,7 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import ERROR, LogRecorder, make_callbacks, Sim, status_of
+from conftest import ERROR, LogRecorder, make_callbacks, refused_and_recovered, Sim, status_of
 
 MODELS = Path(__file__).resolve().parent / "vessel_models"
 HULL_COEFFS = ("C11", "C12", "C13", "C21", "C22", "C23", "C24", "C61", "C62", "C63", "C64", "C65", "C66",
@@ -255,14 +255,7 @@ def test_a_bad_velocity_input_is_refused(new_sim, variables, name, value, messag
     sim = new_sim("bad", callbacks=log.callbacks)
     sim.initialize(values=ship_values(variables, True))
     sim.advance_to(2.0, 0.5)
-    before = sim.get(name)
-    state = sim.slave.getFMUstate()
-    assert status_of(sim.slave.setReal, [sim.vr(name)], [value]) == ERROR
-    errors_logged = [r[3] for r in log.with_status(ERROR)]
-    assert any(message in m for m in errors_logged), errors_logged
-    assert sim.get(name) == before
-    sim.slave.setFMUstate(state)
-    sim.slave.freeFMUstate(state)
+    refused_and_recovered(sim, log, name, value, message)
     sim.advance_to(3.0, 0.5)
     assert sim.get("propulsion[1].thrust") > 0.0
 

@@ -33,7 +33,7 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import ALPHA, ERROR, LogRecorder, Sim, make_callbacks, status_of
+from conftest import ALPHA, ERROR, LogRecorder, Sim, make_callbacks, refused_and_recovered, status_of
 
 GRID_MODELS = Path(__file__).resolve().parent / "grid_models"
 U_RATED = 690.0
@@ -467,14 +467,7 @@ def test_bad_supply_value_is_refused(new_sim, name, value, message):
     sim.set(ALPHA[0], 0.5)
     sim.set(ALPHA[1], 0.5)
     sim.advance_to(5.0, 0.1)
-    before = sim.get(name)
-    state = sim.slave.getFMUstate()
-    assert status_of(sim.slave.setReal, [sim.vr(name)], [value]) == ERROR
-    errors = [r[3] for r in log.with_status(ERROR)]
-    assert any(message in e for e in errors), errors
-    assert sim.get(name) == before
-    sim.slave.setFMUstate(state)
-    sim.slave.freeFMUstate(state)
+    refused_and_recovered(sim, log, name, value, message)
     sim.advance_to(6.0, 0.1)
     assert sim.get("propulsion[1].M_pu") > 0.0
 
