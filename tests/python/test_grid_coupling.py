@@ -33,7 +33,7 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import ALPHA, ERROR, LogRecorder, Sim, make_callbacks, refused_and_recovered, status_of
+from conftest import ALPHA, LogRecorder, Sim, make_callbacks, refused_and_recovered
 
 GRID_MODELS = Path(__file__).resolve().parent / "grid_models"
 U_RATED = 690.0
