@@ -72,6 +72,21 @@ fn build_c(dir: &Path, name: &str) -> PathBuf {
     exe
 }
 
+/// `host lib GUID runs` under valgrind memcheck, leaks of the `kinds` shown and counted as
+/// errors (exit code 99).
+fn memcheck(host: &Path, lib: &Path, runs: &str, kinds: &str) -> std::process::Output {
+    Command::new("valgrind")
+        .args(["--tool=memcheck", "--leak-check=full", "--error-exitcode=99"])
+        .arg(format!("--show-leak-kinds={kinds}"))
+        .arg(format!("--errors-for-leak-kinds={kinds}"))
+        .arg(host)
+        .arg(lib)
+        .arg(guid())
+        .arg(runs)
+        .output()
+        .expect("valgrind not found: scripts/setup installs the Debian package valgrind")
+}
+
 #[test]
 #[ignore = "needs the built FMU: scripts/test runs it after scripts/build-fmu"]
 fn c_host_life_cycles_and_misuse_are_clean_under_valgrind() {
@@ -84,20 +99,7 @@ fn c_host_life_cycles_and_misuse_are_clean_under_valgrind() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "host failed:\n{}{stderr}", String::from_utf8_lossy(&out.stdout));
 
-    let valgrind = Command::new("valgrind")
-        .args([
-            "--tool=memcheck",
-            "--leak-check=full",
-            "--show-leak-kinds=definite,indirect",
-            "--errors-for-leak-kinds=definite,indirect",
-            "--error-exitcode=99",
-        ])
-        .arg(&host)
-        .arg(&lib)
-        .arg(guid())
-        .arg("3")
-        .output()
-        .expect("valgrind not found: scripts/setup installs the Debian package valgrind");
+    let valgrind = memcheck(&host, &lib, "3", "definite,indirect");
     let report = String::from_utf8_lossy(&out.stderr).into_owned() + &String::from_utf8_lossy(&valgrind.stderr);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(valgrind.status.success(), "valgrind found errors or leaks:\n{report}");
@@ -121,20 +123,7 @@ fn load_and_unload_five_times_loses_no_memory_under_valgrind() {
     std::fs::create_dir_all(&dir).expect("temporary directory");
     let lib = library(&dir);
     let host = build_c(&dir, "reload");
-    let valgrind = Command::new("valgrind")
-        .args([
-            "--tool=memcheck",
-            "--leak-check=full",
-            "--show-leak-kinds=definite,possible",
-            "--errors-for-leak-kinds=definite,possible",
-            "--error-exitcode=99",
-        ])
-        .arg(&host)
-        .arg(&lib)
-        .arg(guid())
-        .arg("5")
-        .output()
-        .expect("valgrind not found: scripts/setup installs the Debian package valgrind");
+    let valgrind = memcheck(&host, &lib, "5", "definite,possible");
     let report = String::from_utf8_lossy(&valgrind.stdout).into_owned() + &String::from_utf8_lossy(&valgrind.stderr);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(report.contains("reload: 5 loads and unloads, 0 failures"), "{report}");
