@@ -10,6 +10,7 @@
 #![deny(clippy::all)]
 
 pub mod fmi;
+pub mod fmi3;
 pub mod model;
 pub mod numfmt;
 pub mod scenario;

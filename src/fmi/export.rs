@@ -45,13 +45,13 @@ use super::state::{allowed, Function};
 use super::types::*;
 use super::variables::{Kind, Value};
 
-mod fmu_state;
+pub(crate) mod fmu_state;
 mod status;
 pub use fmu_state::*;
 pub use status::*;
 
 /// The message of a panic payload.
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
@@ -102,7 +102,7 @@ pub fn with_instance(c: fmi2Component, f: Function, body: impl FnOnce(&mut Insta
 ///
 /// # Safety
 /// If non-null, `p` must point to `n` readable elements.
-unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
+pub(crate) unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -120,7 +120,7 @@ unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> FmiResult<&'a [T
 ///
 /// # Safety
 /// If non-null, `p` must point to `n` writable elements.
-unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
+pub(crate) unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -138,7 +138,7 @@ unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> FmiResult<&'a mut
 ///
 /// # Safety
 /// If non-null, `p` must be NUL-terminated.
-unsafe fn c_str<'a>(p: *const c_char, what: &str) -> FmiResult<&'a str> {
+pub(crate) unsafe fn c_str<'a>(p: *const c_char, what: &str) -> FmiResult<&'a str> {
     if p.is_null() {
         return Err(Failure::error(format!("argument {what} is NULL")));
     }

@@ -13,9 +13,21 @@
 
 use std::ffi::CString;
 
-use libc::c_char;
+use libc::{c_char, c_int};
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, Status};
+
+/// FMI 3.0's `fmi3LogMessageCallback` (`fmi3FunctionTypes.h`): instance environment, status,
+/// category, message; not variadic. The FMI 3.0 layer (`crate::fmi3`) hands it to
+/// [`Logger::new_fmi3`].
+pub type Fmi3LogMessage = unsafe extern "C" fn(fmi2ComponentEnvironment, c_int, *const c_char, *const c_char);
+
+/// Where an instance's messages go: the host's FMI 2.0 or FMI 3.0 callback.
+#[derive(Clone, Copy, Debug)]
+enum Sink {
+    Fmi2(Option<fmi2CallbackLogger>),
+    Fmi3(Option<Fmi3LogMessage>),
+}
 
 /// A log category.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -112,7 +124,7 @@ pub fn to_c_string(s: &str) -> CString {
 /// name and the switches of the categories. Not part of the FMU state.
 #[derive(Debug)]
 pub struct Logger {
-    callback: Option<fmi2CallbackLogger>,
+    callback: Sink,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; CATEGORIES.len()],
@@ -129,7 +141,20 @@ impl Logger {
         let mut enabled = [true; CATEGORIES.len()];
         enabled[LogCategory::Events.index()] = logging_on;
         enabled[LogCategory::Solver.index()] = logging_on;
-        Logger { callback, env, instance_name: to_c_string(instance_name), enabled }
+        Logger { callback: Sink::Fmi2(callback), env, instance_name: to_c_string(instance_name), enabled }
+    }
+
+    /// A logger for an FMI 3.0 instance (`fmi3LogMessageCallback`; the instance name is not
+    /// one of its arguments); the same categories and switches as [`Logger::new`].
+    pub fn new_fmi3(
+        callback: Option<Fmi3LogMessage>,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
+        let mut l = Logger::new(None, env, instance_name, logging_on);
+        l.callback = Sink::Fmi3(callback);
+        l
     }
 
     /// The instance name.
@@ -174,7 +199,10 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        log_raw(self.callback, self.env, &self.instance_name, status, category, message);
+        match self.callback {
+            Sink::Fmi2(cb) => log_raw(cb, self.env, &self.instance_name, status, category, message),
+            Sink::Fmi3(cb) => log_raw_fmi3(cb, self.env, status, category, message),
+        }
     }
 }
 
@@ -202,6 +230,24 @@ pub(crate) fn log_raw(
     // one variadic argument given.
     unsafe {
         cb(env, instance_name.as_ptr(), status.raw(), category.c_name().as_ptr(), fmt, msg.as_ptr());
+    }
+}
+
+/// Calls the host's `fmi3LogMessageCallback` once (no category filter): used by
+/// [`Logger::log`] and by the FMI 3.0 instantiation functions before an instance exists.
+pub(crate) fn log_raw_fmi3(
+    callback: Option<Fmi3LogMessage>,
+    env: fmi2ComponentEnvironment,
+    status: Status,
+    category: LogCategory,
+    message: &str,
+) {
+    let Some(cb) = callback else { return };
+    let msg = to_c_string(message);
+    // SAFETY: the callback is the host's fmi3LogMessageCallback; both strings are valid,
+    // NUL-terminated and outlive the call. fmi3Status has the values of fmi2Status 0..=4.
+    unsafe {
+        cb(env, status.raw(), category.c_name().as_ptr(), msg.as_ptr());
     }
 }
 

@@ -49,7 +49,7 @@ impl ModelState {
     }
 
     /// A one-byte code for the serialized FMU state.
-    pub fn code(self) -> u8 {
+    pub const fn code(self) -> u8 {
         match self {
             ModelState::StartAndEnd => 0,
             ModelState::Instantiated => 1,

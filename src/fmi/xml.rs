@@ -35,7 +35,7 @@ pub fn real_str(x: f64) -> String {
     }
 }
 
-fn value_str(v: Value) -> String {
+pub(crate) fn value_str(v: Value) -> String {
     match v {
         Value::Real(x) => real_str(x),
         Value::Integer(i) => i.to_string(),
@@ -43,9 +43,9 @@ fn value_str(v: Value) -> String {
     }
 }
 
-pub(super) type W = Writer<Vec<u8>>;
+pub(crate) type W = Writer<Vec<u8>>;
 
-pub(super) fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     let mut e = BytesStart::new(name);
     for a in attrs {
         e.push_attribute(*a);
@@ -53,7 +53,7 @@ pub(super) fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::R
     w.write_event(Event::Empty(e))
 }
 
-pub(super) fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(crate) fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     let mut e = BytesStart::new(name);
     for a in attrs {
         e.push_attribute(*a);
@@ -61,7 +61,7 @@ pub(super) fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::R
     w.write_event(Event::Start(e))
 }
 
-pub(super) fn end(w: &mut W, name: &str) -> std::io::Result<()> {
+pub(crate) fn end(w: &mut W, name: &str) -> std::io::Result<()> {
     w.write_event(Event::End(BytesEnd::new(name)))
 }
 
@@ -160,36 +160,9 @@ fn write_model_description() -> std::io::Result<String> {
         ],
     )?;
 
-    start(&mut w, "UnitDefinitions", &[])?;
-    for u in UNITS {
-        start(&mut w, "Unit", &[("name", u.name)])?;
-        let exps = [("kg", u.base.kg), ("m", u.base.m), ("s", u.base.s), ("A", u.base.a), ("rad", u.base.rad)];
-        let vals: Vec<(&str, String)> = exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
-        let attrs: Vec<(&str, &str)> = vals.iter().map(|(n, e)| (*n, e.as_str())).collect();
-        empty(&mut w, "BaseUnit", &attrs)?;
-        for d in u.display {
-            let f = real_str(d.factor);
-            empty(&mut w, "DisplayUnit", &[("name", d.name), ("factor", &f)])?;
-        }
-        end(&mut w, "Unit")?;
-    }
-    end(&mut w, "UnitDefinitions")?;
-
-    start(&mut w, "LogCategories", &[])?;
-    for c in CATEGORIES {
-        empty(&mut w, "Category", &[("name", c.name()), ("description", c.description())])?;
-    }
-    empty(&mut w, "Category", &[("name", LOG_ALL), ("description", LOG_ALL_DESCRIPTION)])?;
-    end(&mut w, "LogCategories")?;
-
-    let stop = real_str(default_stop_time());
-    let tol = real_str(crate::solver::Tolerances::default().rtol);
-    let step = real_str(DEFAULT_STEP_SIZE);
-    empty(
-        &mut w,
-        "DefaultExperiment",
-        &[("startTime", "0"), ("stopTime", &stop), ("tolerance", &tol), ("stepSize", &step)],
-    )?;
+    write_unit_definitions(&mut w)?;
+    write_log_categories(&mut w)?;
+    write_default_experiment(&mut w)?;
 
     start(&mut w, "ModelVariables", &[])?;
     for v in VARIABLES {
@@ -222,6 +195,49 @@ fn write_model_description() -> std::io::Result<String> {
     let mut bytes = w.into_inner();
     bytes.push(b'\n');
     Ok(String::from_utf8(bytes).unwrap_or_default())
+}
+
+/// `UnitDefinitions` from [`UNITS`] (the same element in FMI 2.0 and 3.0).
+pub(crate) fn write_unit_definitions(w: &mut W) -> std::io::Result<()> {
+    start(w, "UnitDefinitions", &[])?;
+    for u in UNITS {
+        start(w, "Unit", &[("name", u.name)])?;
+        let exps = [("kg", u.base.kg), ("m", u.base.m), ("s", u.base.s), ("A", u.base.a), ("rad", u.base.rad)];
+        let vals: Vec<(&str, String)> = exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
+        let attrs: Vec<(&str, &str)> = vals.iter().map(|(n, e)| (*n, e.as_str())).collect();
+        empty(w, "BaseUnit", &attrs)?;
+        for d in u.display {
+            let f = real_str(d.factor);
+            empty(w, "DisplayUnit", &[("name", d.name), ("factor", &f)])?;
+        }
+        end(w, "Unit")?;
+    }
+    end(w, "UnitDefinitions")?;
+    Ok(())
+}
+
+/// `LogCategories`: every category and `logAll` (the same element in FMI 2.0 and 3.0).
+pub(crate) fn write_log_categories(w: &mut W) -> std::io::Result<()> {
+    start(w, "LogCategories", &[])?;
+    for c in CATEGORIES {
+        empty(w, "Category", &[("name", c.name()), ("description", c.description())])?;
+    }
+    empty(w, "Category", &[("name", LOG_ALL), ("description", LOG_ALL_DESCRIPTION)])?;
+    end(w, "LogCategories")?;
+    Ok(())
+}
+
+/// `DefaultExperiment`: the paper's maneuver (the same element in FMI 2.0 and 3.0).
+pub(crate) fn write_default_experiment(w: &mut W) -> std::io::Result<()> {
+    let stop = real_str(default_stop_time());
+    let tol = real_str(crate::solver::Tolerances::default().rtol);
+    let step = real_str(DEFAULT_STEP_SIZE);
+    empty(
+        w,
+        "DefaultExperiment",
+        &[("startTime", "0"), ("stopTime", &stop), ("tolerance", &tol), ("stepSize", &step)],
+    )?;
+    Ok(())
 }
 
 /// The variable reference as a Markdown document (`docs/variables.md`), written from the same

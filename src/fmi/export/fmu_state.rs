@@ -15,7 +15,7 @@ use super::{in_slice, out_slice, with_instance};
 
 /// The serial number of the FMU state behind the handle `s`, if it is one of `inst`'s
 /// states (never read through: a freed, foreign or junk handle is refused with a reason).
-fn own_state(inst: &Instance, s: fmi2FMUstate, what: &str) -> FmiResult<u64> {
+pub(crate) fn own_state(inst: &Instance, s: fmi2FMUstate, what: &str) -> FmiResult<u64> {
     if s.is_null() {
         return Err(Failure::error(format!("argument {what} is NULL")));
     }
@@ -34,7 +34,7 @@ fn own_state(inst: &Instance, s: fmi2FMUstate, what: &str) -> FmiResult<u64> {
 ///
 /// # Safety
 /// `slot` must be null or point to a writable `fmi2FMUstate`.
-unsafe fn store_state(inst: &mut Instance, slot: *mut fmi2FMUstate, core: Core, what: &str) -> FmiResult {
+pub(crate) unsafe fn store_state(inst: &mut Instance, slot: *mut fmi2FMUstate, core: Core, what: &str) -> FmiResult {
     if slot.is_null() {
         return Err(Failure::error(format!("argument {what} is NULL")));
     }
@@ -94,7 +94,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 }
 
 /// The serialized form of the state `s` of `inst`.
-fn serialized(inst: &Instance, s: fmi2FMUstate) -> FmiResult<Vec<u8>> {
+pub(crate) fn serialized(inst: &Instance, s: fmi2FMUstate) -> FmiResult<Vec<u8>> {
     let serial = own_state(inst, s, "FMUstate")?;
     let core = inst.states.get(&serial).ok_or_else(|| Failure::error("FMUstate vanished (internal error)"))?;
     Ok(snapshot::serialize(core, &guid()))
