@@ -57,7 +57,7 @@ pub fn with_instance(c: fmi3Instance, call: Call, body: impl FnOnce(&mut Instanc
     let inst: &mut Instance = &mut guard;
     let result = catch_unwind(AssertUnwindSafe(|| {
         if !call.allowed(inst.core.mode) {
-            return Err(Failure::error(format!("illegal call in state {}", inst.core.mode.name())));
+            return Err(Failure::error(format!("illegal call in state {}", state::name(inst.core.mode))));
         }
         body(&mut *inst)
     }));

@@ -42,6 +42,21 @@ impl Call {
     }
 }
 
+/// FMI 3.0's name of a state, for messages.
+pub fn name(s: ModelState) -> &'static str {
+    match s {
+        ModelState::StartAndEnd => "Start and End",
+        ModelState::Instantiated => "Instantiated",
+        ModelState::InitializationMode => "Initialization Mode",
+        ModelState::StepComplete => "Step Mode",
+        ModelState::StepFailed => "Step Discarded (an FMI 2.0 state's stepFailed)",
+        ModelState::StepInProgress | ModelState::StepCanceled => "(an FMI 2.0 state never entered)",
+        ModelState::Terminated => "Terminated",
+        ModelState::Error => "error (after fmi3Error)",
+        ModelState::Fatal => "fatal (after fmi3Fatal)",
+    }
+}
+
 /// The bit of a state in a mask.
 pub const fn bit(s: ModelState) -> u16 {
     1 << s.code()
