@@ -375,12 +375,10 @@ pub unsafe extern "C" fn fmi3DoStep(
                 Ok(s)
             }
             Err(f) if f.status == Status::Discard => {
-                let stopped = inst.core.time;
                 inst.core = before;
                 Err(Failure::discard(format!(
-                    "{} (the integration stopped at t = {} s); the step is undone: the FMU is at t = {} s as before the call",
+                    "{}; the step is undone: the FMU is at t = {} s as before the call",
                     step_failure_reason(&f.message),
-                    crate::numfmt::G(stopped),
                     crate::numfmt::G(inst.core.time)
                 )))
             }
