@@ -72,6 +72,9 @@ pub fn with_instance(c: fmi2Component, f: Function, body: impl FnOnce(&mut Insta
     };
     let inst: &mut Instance = &mut guard;
     let result = catch_unwind(AssertUnwindSafe(|| {
+        if inst.logger.is_fmi3() {
+            return Err(Failure::error("an FMI 3.0 instance (made by fmi3InstantiateCoSimulation): call the fmi3* functions"));
+        }
         if !allowed(f, inst.core.mode) {
             return Err(Failure::error(format!("illegal call in state {}", inst.core.mode.name())));
         }

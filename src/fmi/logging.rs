@@ -157,6 +157,12 @@ impl Logger {
         l
     }
 
+    /// Does this logger call an FMI 3.0 callback (the instance was made by
+    /// `fmi3InstantiateCoSimulation`)?
+    pub fn is_fmi3(&self) -> bool {
+        matches!(self.callback, Sink::Fmi3(_))
+    }
+
     /// The instance name.
     pub fn instance_name(&self) -> &str {
         self.instance_name.to_str().unwrap_or("?")

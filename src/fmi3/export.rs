@@ -7,7 +7,8 @@
 //! `crate::fmi::Instance` as the FMI 2.0 entry points, through one wrapper, [`with_instance`],
 //! which does what the FMI 2.0 wrapper does: looks the handle up in the registry (a null,
 //! freed, foreign or junk handle is `fmi3Error`, nothing to log to), locks the instance (a
-//! call while another runs is `fmi3Error`), checks the FMI 3.0 state machine
+//! call while another runs is `fmi3Error`), refuses an instance made by `fmi2Instantiate`
+//! (and the FMI 2.0 functions refuse one made here), checks the FMI 3.0 state machine
 //! ([`super::state`]), runs the body under `catch_unwind` (a panic is `fmi3Error`, logged,
 //! never an unwinding across the C boundary), logs a failure once prefixed with the
 //! function's name and moves the instance to `error` (`fmi3Error`) or `fatal` (`fmi3Fatal`).
@@ -56,6 +57,9 @@ pub fn with_instance(c: fmi3Instance, call: Call, body: impl FnOnce(&mut Instanc
     };
     let inst: &mut Instance = &mut guard;
     let result = catch_unwind(AssertUnwindSafe(|| {
+        if !inst.logger.is_fmi3() {
+            return Err(Failure::error("an FMI 2.0 instance (made by fmi2Instantiate): call the fmi2* functions"));
+        }
         if !call.allowed(inst.core.mode) {
             return Err(Failure::error(format!("illegal call in state {}", state::name(inst.core.mode))));
         }
@@ -385,6 +389,15 @@ pub unsafe extern "C" fn fmi3DoStep(
             Err(f) => Err(f),
         }
     })
+}
+
+/// Test hook (not an FMI function, not exported to C, compiled only with the cargo feature
+/// `test-hooks`, as the FMI 2.0 layer's): a body that panics, run through the same wrapper as
+/// every fmi3* entry point, to show that a panic becomes `fmi3Error`.
+#[cfg(feature = "test-hooks")]
+#[doc(hidden)]
+pub fn __test_panic_inside_call3(instance: fmi3Instance) -> fmi3Status {
+    with_instance(instance, state::SET_DEBUG_LOGGING, |_| panic!("deliberate panic of the test hook"))
 }
 
 #[cfg(test)]
