@@ -42,19 +42,25 @@ impl Call {
     }
 }
 
-/// FMI 3.0's name of a state, for messages.
+/// FMI 3.0's name of a state, for messages (a state FMI 3.0 Co-Simulation has no name for:
+/// the FMI 2.0 name).
 pub fn name(s: ModelState) -> &'static str {
     match s {
-        ModelState::StartAndEnd => "Start and End",
         ModelState::Instantiated => "Instantiated",
         ModelState::InitializationMode => "Initialization Mode",
         ModelState::StepComplete => "Step Mode",
         ModelState::StepFailed => "Step Discarded (an FMI 2.0 state's stepFailed)",
-        ModelState::StepInProgress | ModelState::StepCanceled => "(an FMI 2.0 state never entered)",
         ModelState::Terminated => "Terminated",
         ModelState::Error => "error (after fmi3Error)",
         ModelState::Fatal => "fatal (after fmi3Fatal)",
+        other => other.name(),
     }
+}
+
+/// Can an FMI 3.0 Co-Simulation instance be in state `s`? (A deserialized FMU state in
+/// another, e.g. of an FMI 2.0 Model Exchange instance, is refused.)
+pub fn admits(s: ModelState) -> bool {
+    LIVE & bit(s) != 0
 }
 
 /// The bit of a state in a mask.
@@ -123,5 +129,10 @@ mod tests {
             assert!(!c.allowed(StartAndEnd), "{}", c.name);
         }
         assert_eq!(GET.named("fmi3GetFloat32").states, GET.states);
+        // a deserialized state must be one of these machine's states
+        let admitted: Vec<ModelState> = ALL_STATES.iter().copied().filter(|s| admits(*s)).collect();
+        assert_eq!(admitted, vec![Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+        assert_eq!(name(StepComplete), "Step Mode");
+        assert_eq!(name(StepInProgress), "stepInProgress", "no FMI 3.0 name: the FMI 2.0 one");
     }
 }

@@ -15,18 +15,17 @@
 //!   block of the table), unit `s`: the instance time, not a row of the table (it is the FMI
 //!   3.0 binding's, like the instantiation token);
 //! * `<ModelStructure>` with one `<Output>` per output and one `<InitialUnknown>` per output
-//!   of initial calculated/approx and per calculated parameter (the FMI 2.0 description's
-//!   sets), by value reference.
+//!   of initial calculated/approx and per calculated parameter ([`is_initial_unknown`]), by
+//!   value reference.
 //!
 //! The file is reproducible (no generation date).
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::fmi::variables::{Causality, Kind, Var, VARIABLES};
+use crate::fmi::variables::{Causality, Initial, Kind, Var, VARIABLES};
 use crate::fmi::xml::{
-    empty, end, is_initial_unknown, real_str, start, value_str, write_default_experiment, write_log_categories,
-    write_unit_definitions, W,
+    empty, end, real_str, start, value_str, write_default_experiment, write_log_categories, write_unit_definitions, W,
 };
 use crate::fmi::{guid, MODEL_IDENTIFIER};
 
@@ -40,6 +39,15 @@ pub fn type_element(kind: Kind) -> &'static str {
         Kind::Boolean => "Boolean",
         Kind::String => "String",
     }
+}
+
+/// Is `v` an `<InitialUnknown>` of this Co-Simulation FMU (FMI 3.0.2 §2.4.8): an output with
+/// initial approx or calculated, or a calculated parameter. (Continuous states and their
+/// derivatives enter only for Model Exchange, with `<ContinuousStateDerivative>`, which this
+/// description does not declare.)
+pub fn is_initial_unknown(v: &Var) -> bool {
+    (v.causality == Causality::Output && matches!(v.initial, Some(Initial::Approx | Initial::Calculated) | None))
+        || v.causality == Causality::CalculatedParameter
 }
 
 /// The `<CoSimulation>` capability flags.

@@ -115,6 +115,12 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         let bytes = unsafe { in_slice(serializedState, size, "serializedState[]")? };
         let core = snapshot::deserialize(bytes, &guid())
             .map_err(|m| Failure::error(format!("serialized state refused: {m}")))?;
+        if !state::admits(core.mode) {
+            return Err(Failure::error(format!(
+                "serialized state refused: it is in state {}, which an FMI 3.0 Co-Simulation instance never enters",
+                core.mode.name()
+            )));
+        }
         // SAFETY: as above.
         unsafe { store_state(inst, FMUState, core, "FMUState") }
     })
