@@ -23,7 +23,7 @@ pub(crate) fn own_state(inst: &Instance, s: fmi2FMUstate, what: &str) -> FmiResu
         Some(serial) if inst.states.contains_key(&serial) => Ok(serial),
         Some(_) => Err(Failure::error(format!(
             "argument {what} = {s:p} is not an FMU state of this instance: freed already, or made by another \
-             instance (move a state between instances with fmi2SerializeFMUstate / fmi2DeSerializeFMUstate)"
+             instance (move a state between instances by serializing it in one and deserializing it in the other)"
         ))),
         None => Err(Failure::error(format!("argument {what} = {s:p} is not an FMU state of this FMU"))),
     }
