@@ -13,6 +13,7 @@ pub mod merson;
 pub mod newton;
 pub mod rkm;
 mod ros_stages;
+pub mod ros_tableau;
 mod scan;
 pub mod rosenbrock;
 pub mod settings;

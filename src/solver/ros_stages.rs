@@ -4,9 +4,9 @@
 
 #![allow(clippy::needless_range_loop)] // component indices, as the formulas write them
 
-use super::rosenbrock::{GAMMA, TRANSFORMED};
+use super::ros_tableau::{GAMMA, TRANSFORMED};
 #[cfg(doc)]
-use super::rosenbrock::Transformed;
+use super::ros_tableau::Transformed;
 
 /// The argument of stage `s ≥ 1`: `y + Σ_{j<s} ã_sj u_j` into `out` (one pass).
 #[inline]
