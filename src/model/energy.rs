@@ -15,6 +15,7 @@
 
 use super::error::ModelError;
 use super::io::{Outputs, MAX_SETS, N_PROP, N_THR};
+pub use super::io::EnergyOut;
 
 /// Number of integrated powers: the sets, the pod drives, the thrusters, the hotel load.
 const N: usize = MAX_SETS + N_PROP + N_THR + 1;
@@ -25,19 +26,6 @@ const THR: usize = PROP + N_PROP;
 /// Number of values in [`Tracker::to_array`]: the flag, the last sample's time, its powers,
 /// the energies.
 pub const N_DISCRETE: usize = 2 + 2 * N;
-
-/// The energies as outputs (J), since the first sample of the run.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct EnergyOut {
-    /// Energy delivered by generator set k (J).
-    pub gen_j: [f64; MAX_SETS],
-    /// Energy drawn from the bus by the converter of pod drive j (J).
-    pub prop_in_j: [f64; N_PROP],
-    /// Energy drawn from the bus by thruster h, 0 bow, 1 stern (J).
-    pub thr_in_j: [f64; N_THR],
-    /// Energy of the hotel load (J).
-    pub hotel_j: f64,
-}
 
 /// The running integrals.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -14,34 +14,8 @@
 
 use super::error::ModelError;
 use super::io::{Outputs, MAX_SETS, N_PROP, N_THR};
+pub use super::io::ExtremesOut;
 use super::peak::{self, Bounds, Window};
-
-/// The extremes as outputs (0 before `maneuver.start`).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct ExtremesOut {
-    /// Time at which the tracking started (s); −1 before `maneuver.start`.
-    pub t_start: f64,
-    /// Highest propulsion-motor current, per unit of rated motor current.
-    pub prop_i_max_pu: [f64; N_PROP],
-    /// Highest |torque| of a propulsion motor, per unit of rated motor torque.
-    pub prop_m_max_pu: [f64; N_PROP],
-    /// Highest thruster-motor current (0 bow, 1 stern), per unit of rated thruster-motor current.
-    pub thr_i_max_pu: [f64; N_THR],
-    /// Highest |torque| of a thruster motor, per unit of rated thruster-motor torque.
-    pub thr_m_max_pu: [f64; N_THR],
-    /// Highest stator current of a generator set, per unit of rated generator current.
-    pub gen_i_max_pu: [f64; MAX_SETS],
-    /// Highest active power of a generator set (W).
-    pub gen_p_max_w: [f64; MAX_SETS],
-    /// Lowest and highest bus voltage, per unit of rated voltage.
-    pub u_min_pu: f64,
-    /// See [`ExtremesOut::u_min_pu`].
-    pub u_max_pu: f64,
-    /// Lowest and highest bus frequency while the bus was live, per unit of rated frequency.
-    pub f_min_pu: f64,
-    /// See [`ExtremesOut::f_min_pu`].
-    pub f_max_pu: f64,
-}
 
 /// Number of values of the extremes in [`Tracker::to_array`]: flags, then the fields of
 /// [`ExtremesOut`].

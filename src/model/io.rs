@@ -328,9 +328,9 @@ pub struct Outputs {
     /// Maneuver indicators.
     pub maneuver: ManeuverOut,
     /// Extremes since `maneuver.start` (`extremes.rs`).
-    pub extremes: super::extremes::ExtremesOut,
+    pub extremes: ExtremesOut,
     /// Electrical energies since the start of the run (`energy.rs`).
-    pub energy: super::energy::EnergyOut,
+    pub energy: EnergyOut,
 }
 
 /// Protective trips since the start of the run.
@@ -403,3 +403,44 @@ pub struct QualityOut {
     /// 5 s; voltage −15 %/+20 % recovering in 1.5 s) and no blackout.
     pub within_limits: bool,
 }
+
+/// The extremes as outputs (0 before `maneuver.start`), tracked by `extremes.rs`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ExtremesOut {
+    /// Time at which the tracking started (s); −1 before `maneuver.start`.
+    pub t_start: f64,
+    /// Highest propulsion-motor current, per unit of rated motor current.
+    pub prop_i_max_pu: [f64; N_PROP],
+    /// Highest |torque| of a propulsion motor, per unit of rated motor torque.
+    pub prop_m_max_pu: [f64; N_PROP],
+    /// Highest thruster-motor current (0 bow, 1 stern), per unit of rated thruster-motor current.
+    pub thr_i_max_pu: [f64; N_THR],
+    /// Highest |torque| of a thruster motor, per unit of rated thruster-motor torque.
+    pub thr_m_max_pu: [f64; N_THR],
+    /// Highest stator current of a generator set, per unit of rated generator current.
+    pub gen_i_max_pu: [f64; MAX_SETS],
+    /// Highest active power of a generator set (W).
+    pub gen_p_max_w: [f64; MAX_SETS],
+    /// Lowest and highest bus voltage, per unit of rated voltage.
+    pub u_min_pu: f64,
+    /// See [`ExtremesOut::u_min_pu`].
+    pub u_max_pu: f64,
+    /// Lowest and highest bus frequency while the bus was live, per unit of rated frequency.
+    pub f_min_pu: f64,
+    /// See [`ExtremesOut::f_min_pu`].
+    pub f_max_pu: f64,
+}
+
+/// The energies as outputs (J), since the first sample of the run, integrated by `energy.rs`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnergyOut {
+    /// Energy delivered by generator set k (J).
+    pub gen_j: [f64; MAX_SETS],
+    /// Energy drawn from the bus by the converter of pod drive j (J).
+    pub prop_in_j: [f64; N_PROP],
+    /// Energy drawn from the bus by thruster h, 0 bow, 1 stern (J).
+    pub thr_in_j: [f64; N_THR],
+    /// Energy of the hotel load (J).
+    pub hotel_j: f64,
+}
+

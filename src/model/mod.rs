@@ -31,6 +31,7 @@ pub mod propeller;
 pub mod propeller4q;
 pub mod protection;
 pub mod quality;
+pub mod relay_settings;
 pub mod relays;
 pub mod rudder;
 pub mod suction;

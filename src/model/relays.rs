@@ -11,7 +11,7 @@
 use super::error::ModelError;
 use super::math::non_negative;
 use super::io::{MAX_SETS, N_PROP};
-use super::protection::{Params, RACK_PICKUP_MARGIN};
+use super::relay_settings::{Params, RACK_PICKUP_MARGIN};
 
 /// What an element measures (per unit; bases in `protection.rs`'s module doc).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
