@@ -6,7 +6,7 @@ Runs the paper's maneuver (scripts/trials.py, the same input table and the same 
 as the main job and the tests) through the built FMU with fmpy, and solves D_C(C_66) = 4.0 L by
 a secant iteration on log C_66 started from a bracket. K_TR = 0.20 is NOT used: it stays a
 prediction. Prints every iterate and the result; the result is the default of `hull.C66`
-(`hull::C66_CALIBRATED` in src/model/hull.rs), recorded with its shift from the a-priori
+(`hull::C66_CALIBRATED` in src/model/hydro/hull.rs), recorded with its shift from the a-priori
 cross-flow estimate in docs/parameters.md.
 
 With `--coef hull.C65 --set hull.C66=0.839385` the same search solves for another coefficient

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """Usage: scripts/propeller4q_check.py [--json]     (--json: the figures as one JSON object)
 
-Checks the four-quadrant propeller's Fourier coefficients (src/model/propeller4q.rs,
+Checks the four-quadrant propeller's Fourier coefficients (src/model/hydro/propeller4q.rs,
 docs/model.md §10.1) in the first quadrant against an independent source: the Wageningen
 B-series open-water regression polynomials of Oosterveld & van Oossanen (1975), "Further
 computer-analyzed data of the Wageningen B-screw series", ISP 22 (K_T: 39 terms, K_Q: 47 terms,
 Rn = 2e6; the same table as Bernitsas, Ray & Kinley 1981, "K_T, K_Q and efficiency curves for
 the Wageningen B-series propellers", Univ. of Michigan report 237).
 
-It reads A_T, B_T, A_Q, B_Q from src/model/propeller4q.rs, evaluates
+It reads A_T, B_T, A_Q, B_Q from src/model/hydro/propeller4q.rs, evaluates
 K = C*(beta) (pi/8) (J^2 + (0.7 pi)^2), beta = atan(J / 0.7 pi), for J = 0 ... 1.0, and prints
 (1) the table beside the polynomial's B4-70 at P/D = 1.0, with the largest differences over
 J = 0 ... 0.9 (K_T, K_Q: dimensionless), and (2) which four-bladed B-screw the Fourier set fits
@@ -26,7 +26,7 @@ import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SOURCE = os.path.join(ROOT, "src", "model", "propeller4q.rs")
+SOURCE = os.path.join(ROOT, "src", "model", "hydro", "propeller4q.rs")
 K07 = 0.7 * math.pi
 J_FIT = [0.05 * i for i in range(19)]          # 0 ... 0.9
 
@@ -60,7 +60,7 @@ KQ_POLY = [
 
 
 def fourier_set(path: str = SOURCE) -> dict[str, list[float]]:
-    """A_T, B_T, A_Q, B_Q as src/model/propeller4q.rs declares them."""
+    """A_T, B_T, A_Q, B_Q as src/model/hydro/propeller4q.rs declares them."""
     text = open(path, encoding="utf-8").read()
     out = {}
     for name in ("A_T", "B_T", "A_Q", "B_Q"):

@@ -31,7 +31,7 @@ HULLS = {
     "kvlcc2": {
         "name": "KVLCC2 (VLCC tanker, full scale)",
         "source": ("Yasukawa & Yoshimura (2015), J Mar Sci Technol 20:37-52, Tables 1-4: the FMU's vessel.preset = 1 "
-                   "(src/model/vessel.rs, mmg.rs Params::kvlcc2)"),
+                   "(src/model/ship/vessel.rs, mmg.rs Params::kvlcc2)"),
         "independent": True,
         "preset_only": True,
         "u0": 15.5 * KN,

@@ -10,7 +10,7 @@
 use electric_ship::fmi::types::*;
 use electric_ship::fmi::variables::{Kind, VARIABLES};
 use electric_ship::fmi::*;
-use electric_ship::model::hull_estimate::evaluations;
+use electric_ship::model::ship::hull_estimate::evaluations;
 
 mod common;
 use common::*;

@@ -1,9 +1,9 @@
-//! The table of relays (`src/model/relays.rs`, docs/protection.md) names its settings as FMU
+//! The table of relays (`src/model/electrical/relays.rs`, docs/protection.md) names its settings as FMU
 //! parameters: every name must be a Real parameter of the variable table that sets the very
 //! field the row reads, so a row added with a wrong or missing parameter fails here.
 
 use electric_ship::fmi::variables::{find_by_name, Data, Value};
-use electric_ship::model::relays::{Pickup, Setting, SET_RELAYS};
+use electric_ship::model::electrical::relays::{Pickup, Setting, SET_RELAYS};
 
 #[test]
 fn every_setting_of_the_relay_table_is_the_fmu_parameter_it_names() {

@@ -8,8 +8,8 @@
 //! M0_p20 (the paper's direct fit (20) at the same m), h_c (suction point, fraction of L
 //! forward of G), v_s (jet speed, m/s). Writes nothing but stdout.
 
-use electric_ship::model::suction;
-use electric_ship::model::thruster::{self, Params};
+use electric_ship::model::hydro::suction;
+use electric_ship::model::hydro::thruster::{self, Params};
 use electric_ship::units::Bases;
 
 const HELP: &str = "suction-curves: CSV of the bow thruster's suction ratios against speed (stdout)

@@ -10,7 +10,9 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use crate::model::{grid, Plant, StateVec, N_STATES};
+use crate::model::{Plant, StateVec, N_STATES};
+
+use crate::model::electrical::grid;
 
 use super::logging::{LogCategory, Logger};
 use crate::solver::{Method, Rkm, SolverError, Tolerances};
@@ -151,7 +153,7 @@ impl Instance {
     /// so the step that produced them still returns fmi2OK (FMI 2.0 §2.1.5: fmi2Warning and
     /// worse report problems of the computation). The outputs `protection.*` and `pms.*`
     /// carry the same information for hosts that log nothing.
-    pub fn log_model_events(&self, events: &crate::model::protection::EventLog) {
+    pub fn log_model_events(&self, events: &crate::model::electrical::protection::EventLog) {
         for r in events.records() {
             self.log_event(&format!("model event: {r}"));
         }

@@ -12,7 +12,7 @@
 //! built from them at `fmi2ExitInitializationMode`.
 
 use super::variables::{Causality, Data, VARIABLES};
-use crate::model::vessel;
+use crate::model::ship::vessel;
 
 /// Value reference of `vessel.preset`.
 pub const VR_PRESET: u32 = 15000;
@@ -70,7 +70,7 @@ mod tests {
         let mut d = Data::default();
         set(&mut d, "pms.start_delay", Value::Real(12.0));
         set(&mut d, "vessel.preset", Value::Integer(2));
-        let mut dp = crate::model::vessel_dp::dp_vessel();
+        let mut dp = crate::model::ship::vessel_dp::dp_vessel();
         assert_ne!(dp.pms.start_delay_s, 12.0);
         dp.pms.start_delay_s = 12.0;
         assert_eq!(d.params, dp);

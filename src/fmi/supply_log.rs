@@ -3,7 +3,7 @@
 //! plant's working range as a warning (status fmi2Warning, category `logStatusWarning`).
 
 use super::types::Status;
-use crate::model::grid::{self, Fault, Params};
+use crate::model::electrical::grid::{self, Fault, Params};
 use crate::numfmt::G;
 
 /// What the drives do on a loss of supply, for the log lines.

@@ -1,48 +1,34 @@
 //! The propulsion complex (docs/model.md §8–§14): plain per-unit Rust that knows nothing of FMI.
 //!
-//! One file per component, each a set of plain per-unit functions of state and inputs:
-//! [`genset`] (P22)–(P24), [`converter`] (P25) and [`motor`] (asynchronous motors (P26)–(P27)),
-//! [`propeller`] (docs/model.md §10), [`thruster`] (P1)–(P21), [`rudder`] (P35) and the pods,
-//! [`hull`] (P29)–(P34); [`plant`] assembles them into one system; [`maneuver`] measures the
-//! maneuvering indicators on the track. The whole model is listed equation by equation in
-//! `docs/model.md`.
+//! One file per component, each a set of plain per-unit functions of state and inputs, in rooms
+//! that name what they hold (docs/architecture.md), each reading only the rooms below it:
+//! * [`plant`] — the assembly of everything into one system for the solver;
+//! * [`ship`] — the parameter set, the state layout, the hull model, the estimate, the presets;
+//! * [`electrical`] — generator sets (P22)–(P24), converters (P25), motors (P26)–(P27), the
+//!   grid, protection and relays, power management, quality of supply;
+//! * [`hydro`] — hulls (P29)–(P34) and MMG, propellers, thrusters (P1)–(P21), rudder (P35) and
+//!   pods;
+//! * [`maneuver`] — the maneuvering indicators on the track and the zig-zag;
+//! * [`tracking`] — the extremes, the energies and their located peaks;
+//! * the basics here: [`io`] (inputs, outputs and their sizes), [`complex`], [`math`],
+//!   [`error`].
+//!
+//! The whole model is listed equation by equation in `docs/model.md`.
 
 pub mod complex;
-pub mod converter;
-pub mod energy;
+pub mod electrical;
 pub mod error;
-pub mod extremes;
-pub mod genset;
-pub mod grid;
-pub mod hull;
-pub mod hull_estimate;
-pub mod hull_model;
-pub mod inflow;
+pub mod hydro;
 pub mod io;
 pub mod maneuver;
 pub mod math;
-pub mod mmg;
-pub mod mmg_regress;
-pub mod motor;
 pub mod plant;
-pub mod peak;
-pub mod pms;
-pub mod propeller;
-pub mod propeller4q;
-pub mod protection;
-pub mod quality;
-pub mod relay_settings;
-pub mod relays;
-pub mod rudder;
-pub mod suction;
-pub mod tandem;
-pub mod thruster;
-pub mod thrust_control;
-pub mod zigzag;
-pub mod vessel;
-pub mod vessel_dp;
+pub mod ship;
+pub mod tracking;
 
 pub use io::{Inputs, Outputs, MAX_SETS, N_PROP, N_THR};
-pub use plant::{layout, GridParams, Params, Plant, PlantParams, Steady, ShipParams, StateVec, N_DISCRETE, N_STATES};
+pub use plant::{N_DISCRETE, Plant, Steady};
+pub use ship::params::{GridParams, Params, PlantParams, ShipParams};
+pub use ship::state::{layout, StateVec, N_STATES};
 
 pub use error::ModelError;

@@ -5,7 +5,7 @@ maneuvering predictions", J Mar Sci Technol 20:37-52: the motion equations at mi
 hull forces in v', r', the propeller with the wake change in maneuvering, the rudder with the
 propeller slipstream and flow straightening, and the hull-rudder interaction, with the KVLCC2
 coefficients of that paper's tables and the propeller speed held at the self-propulsion rpm.
-It shares no code with the FMU (src/model/mmg.rs): the test compares the FMU, whose screw is
+It shares no code with the FMU (src/model/hydro/mmg.rs): the test compares the FMU, whose screw is
 driven by the electrical plant, against this direct integration of the same published model.
 
 Integration: classical RK4 with a fixed step of 0.25 s; the rudder moves at 2.32 deg/s.

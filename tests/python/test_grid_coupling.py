@@ -3,7 +3,7 @@ grid model"; docs/grid-coupling.md).
 
 The grid models are written with pythonfmu in tests/python/grid_models/ and built into FMUs by a
 session fixture: GensetBus (the example vessel's two diesel generator sets, re-implemented in
-Python from docs/model.md §8 and src/model/genset.rs) and ShoreBus (an infinite bus with a
+Python from docs/model.md §8 and src/model/electrical/genset.rs) and ShoreBus (an infinite bus with a
 programmable voltage dip). An fmpy master loop (FMU2Slave, fixed communication step h) couples
 ElectricShip with ``grid.external = true`` to one of them:
 

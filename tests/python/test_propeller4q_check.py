@@ -1,4 +1,4 @@
-"""The four-quadrant propeller's Fourier set (src/model/propeller4q.rs) against an independent
+"""The four-quadrant propeller's Fourier set (src/model/hydro/propeller4q.rs) against an independent
 source in the first quadrant (scripts/propeller4q_check.py, docs/model.md §10.1): the Wageningen
 B-series polynomials of Oosterveld & van Oossanen (1975) identify it as a B4-70 at P/D = 1.0 and
 agree with it within the figures docs/model.md quotes (K_T 0.0141, K_Q 0.00094 at most over

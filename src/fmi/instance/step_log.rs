@@ -6,7 +6,7 @@ use super::Instance;
 use crate::fmi::logging::LogCategory;
 use crate::fmi::supply_log;
 use crate::fmi::types::Status;
-use crate::model::grid;
+use crate::model::electrical::grid;
 use crate::numfmt::G;
 
 impl Instance {

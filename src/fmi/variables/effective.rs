@@ -20,7 +20,7 @@
 use std::sync::OnceLock;
 
 use super::{Data, Value, Var, VARIABLES};
-use crate::model::hull_estimate::{InUse, Key};
+use crate::model::ship::hull_estimate::{InUse, Key};
 use crate::model::Params;
 
 /// The coefficients in use, once evaluated for the current parameters (`None`: not yet, or a
@@ -104,7 +104,7 @@ fn other(x: Value) -> Value {
 mod tests {
     use super::super::{find_by_name, Causality};
     use super::*;
-    use crate::model::hull_estimate;
+    use crate::model::ship::hull_estimate;
 
     /// Every `effective.*` of `d`, as bits.
     fn effective_bits(d: &Data) -> Vec<u64> {

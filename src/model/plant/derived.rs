@@ -4,7 +4,10 @@
 use super::{Params, N_PROP, N_SET_ELEMENTS, N_THR};
 use crate::model::complex::C64;
 use crate::model::error::ModelError;
-use crate::model::{genset, hull, hull_model, math, motor, protection, thrust_control, thruster};
+use crate::model::math;
+use crate::model::electrical::{genset, motor, protection};
+use crate::model::hydro::{hull, thrust_control, thruster};
+use crate::model::ship::hull_model;
 use crate::units::{Bases, RPM_PER_REV_PER_S};
 
 /// Quantities derived once from the parameters.
@@ -130,9 +133,15 @@ pub(super) fn derive(params: &Params) -> Result<Derived, ModelError> {
         y_hotel,
         p_set_w: params.genset.p_engine_w,
         set_noload,
-        pod_rating: thrust_control::pod_rating(&params.propeller, &super::thrust::pod_limits(params)),
+        pod_rating: thrust_control::pod_rating(&params.propeller, &pod_limits(params)),
         thr_rated_thrust_n: thr.map(|t| thrust_control::tunnel_rated_n(&t)),
     })
+}
+
+/// The static limits of a pod's speed reference: `converter.P_lim` and the torque of
+/// `converter.I_lim` (`PodLimits`).
+pub(super) fn pod_limits(p: &Params) -> thrust_control::PodLimits {
+    thrust_control::PodLimits { p_max: p.conv.p_lim, m_max: p.conv.i_lim }
 }
 
 /// The thrusters sized by their shares K_TR, K_TR_stern of the propulsion power (docs/model.md

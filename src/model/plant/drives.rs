@@ -6,7 +6,9 @@ use super::electrical::Network;
 use super::hydro::Hydro;
 use super::{layout, Eval, Plant, StateVec, N_PROP, N_THR};
 use crate::model::io::{PropulsionOut, ThrusterOut};
-use crate::model::{grid, hull, hull_model, motor, propeller, rudder, tandem, thruster};
+use crate::model::electrical::{grid, motor};
+use crate::model::hydro::{hull, propeller, rudder, tandem, thruster};
+use crate::model::ship::hull_model;
 
 impl Plant {
     /// Do the propulsion motors drive the hull model's own screw in tandem (the MMG hull with

@@ -6,7 +6,8 @@
 use super::{layout, Eval, Meas, Plant, StateVec, MAX_SETS, N_PROP, N_THR};
 use crate::model::complex::C64;
 use crate::model::io::GensetOut;
-use crate::model::{genset, grid, hull, motor, pms, tandem};
+use crate::model::electrical::{genset, grid, motor, pms};
+use crate::model::hydro::{hull, tandem};
 
 /// The operating point of the network in one evaluation, shared by the drives and the hydrodynamics.
 #[derive(Clone, Copy, Debug)]

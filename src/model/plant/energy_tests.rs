@@ -4,7 +4,7 @@
 //! discrete state.
 
 use super::*;
-use crate::model::energy::EnergyOut;
+use crate::model::tracking::energy::EnergyOut;
 use crate::solver::{Rkm, Tolerances};
 
 /// A run as the FMI layer makes it (inputs applied at every communication point `k dt`), the
@@ -14,7 +14,7 @@ fn run(inputs: Inputs, t_trip: f64, t_end: f64, dt: f64) -> (Plant, Vec<(f64, Ou
 }
 
 fn run_tol(inputs: Inputs, t_trip: f64, t_end: f64, dt: f64, tol: Tolerances) -> (Plant, Vec<(f64, Outputs)>) {
-    let params = Params { pms: crate::model::pms::Params { enabled: false, ..Default::default() }, ..Params::default() };
+    let params = Params { pms: crate::model::electrical::pms::Params { enabled: false, ..Default::default() }, ..Params::default() };
     let mut plant = Plant::new(params).unwrap();
     plant.inputs = inputs;
     let mut y = plant.initial_state().unwrap();

@@ -4,7 +4,9 @@
 //! reaching a blocked thruster start's need, the quality-of-supply bands, the maneuver tracker.
 
 use super::{layout, Meas, Plant, StateVec, N_PROP, N_SET_ELEMENTS, N_THR};
-use crate::model::{maneuver, pms, protection, quality, thruster};
+use crate::model::maneuver;
+use crate::model::electrical::{pms, protection, quality};
+use crate::model::hydro::thruster;
 
 /// Pick-up of each element of the sets' relay (the rows of `relays::SET_RELAYS`).
 pub const PICKUP: usize = 0;
@@ -89,7 +91,7 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::protection::{decode, SET_RELAYS};
+    use crate::model::electrical::protection::{decode, SET_RELAYS};
     use crate::model::{layout, Params};
     use crate::solver::System;
 

@@ -23,7 +23,7 @@
 
 use super::{layout, Params, Plant, StateVec};
 use crate::model::error::ModelError;
-use crate::model::hull::{self, Forces};
+use crate::model::hydro::hull::{self, Forces};
 use crate::model::io::{ActuatorsOut, VesselIn};
 use crate::model::math::finite_or_zero;
 use crate::units::Bases;
@@ -165,7 +165,7 @@ mod tests {
     /// own screw's and rudder's loads are in the totals.
     #[test]
     fn with_the_mmg_hull_its_own_screw_and_rudder_count_as_actuators() {
-        let mut p = crate::model::vessel::kvlcc2();
+        let mut p = crate::model::ship::vessel::kvlcc2();
         p.plant.k_tr = 0.05;
         let (_, oc) = same_forces(p, false);
         // the pods carry no force (the tandem screw propels), the thruster is off: X is the

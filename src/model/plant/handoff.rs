@@ -20,8 +20,8 @@
 
 use super::switchgear::Switchgear;
 use super::{events, Eval, Inputs, Plant, StateVec, N_PROP, N_THR};
-use crate::model::pms::Standby;
-use crate::model::protection::{Relay, Trips};
+use crate::model::electrical::pms::Standby;
+use crate::model::electrical::protection::{Relay, Trips};
 use std::cell::Cell;
 
 /// Everything of the plant an evaluation depends on besides its fixed parameters.

@@ -4,9 +4,9 @@
 
 use super::electrical::Network;
 use super::{external, layout, Eval, Plant, StateVec};
-use crate::model::hull_model::{self, HullModel, Screw};
-use crate::model::inflow::Inflow;
-use crate::model::{hull, rudder};
+use crate::model::ship::hull_model::{self, HullModel, Screw};
+use crate::model::hydro::inflow::Inflow;
+use crate::model::hydro::{hull, rudder};
 
 /// The hull model of one evaluation and the external forces gathered on it.
 pub(super) struct Hydro<'a> {

@@ -34,15 +34,17 @@
 //! is the total divided by the sets on the bus); a set that joins it is averaged in at its
 //! synchronised no-load state.
 
-use super::io::{Inputs, Outputs, PmsOut, MAX_SETS, N_PROP, N_THR};
-use super::maneuver::{self, Tracker};
-use super::protection::{EventLog, N_SET_ELEMENTS};
-use super::{genset, hull, hull_model, protection, quality, thruster, error::ModelError};
-use super::{energy, extremes};
-use super::hull_model::HullModel;
+use crate::model::io::{Inputs, Outputs, PmsOut, MAX_SETS, N_PROP, N_THR};
+use crate::model::maneuver::{self, Tracker};
+use crate::model::electrical::protection::{EventLog, N_SET_ELEMENTS};
+use crate::model::electrical::{genset, protection, quality};
+use crate::model::hydro::{hull, thruster};
+use crate::model::ship::hull_model;
+use crate::model::error::ModelError;
+use crate::model::tracking::{energy, extremes};
+use crate::model::ship::hull_model::HullModel;
 use crate::solver::System;
 use crate::units::Bases;
-use super::grid;
 
 mod derived;
 mod drives;
@@ -51,48 +53,19 @@ mod external;
 mod handoff;
 pub mod events;
 mod hydro;
-mod params;
 mod steady;
 mod switchgear;
 mod thrust;
 pub use steady::Steady;
-pub use params::{GridParams, Params, PlantParams, ShipParams};
+pub use crate::model::ship::params::{GridParams, Params, PlantParams, ShipParams};
+pub use crate::model::ship::state::{layout, StateVec, N_STATES};
 pub use external::{FRAME_BODY, FRAME_NED, PSI_MAX_RAD, R_MAX_RAD_S, U_MAX_M_S};
 pub use thrust::{thrust_ratings_of, ThrustRatings};
 use derived::Derived;
 use switchgear::Switchgear;
 
-/// Layout of the continuous state (docs/model.md §2.1 naming).
-pub mod layout {
-    use super::{genset, hull, N_PROP, N_THR};
-    /// Generator set (aggregate): ω̄_D, ξ̄_D, y_is, E'_q, E_fd, x_avr.
-    pub const GEN: usize = 0;
-    /// Converter frequency α_j (per unit).
-    pub const ALPHA: usize = GEN + genset::N;
-    /// Propulsion motor speed ω̄_Mj (per unit of rated speed).
-    pub const OMEGA_M: usize = ALPHA + N_PROP;
-    /// Pod azimuth (rad).
-    pub const AZIMUTH: usize = OMEGA_M + N_PROP;
-    /// Soft-starter voltage ratio γ_Th,h (1).
-    pub const GAMMA_TH: usize = AZIMUTH + N_PROP;
-    /// Thruster pitch ratio P/D (1, signed).
-    pub const PITCH: usize = GAMMA_TH + N_THR;
-    /// Thruster motor speed ω̄_Th,h (per unit of rated).
-    pub const OMEGA_TH: usize = PITCH + N_THR;
-    /// Rudder angle (rad).
-    pub const RUDDER: usize = OMEGA_TH + N_THR;
-    /// Hull: v̄x, v̄y, Ω̄, X̄1, Ȳ1, ψ.
-    pub const HULL: usize = RUDDER + 1;
-    /// Dimension.
-    pub const N: usize = HULL + hull::N;
-}
-
-/// Dimension of the continuous state.
-pub const N_STATES: usize = layout::N;
-/// A flat state vector as the solver sees it.
-pub type StateVec = [f64; N_STATES];
 /// Number of discrete-state values ([`Plant::discrete`]).
-pub const N_DISCRETE: usize = N_THR + super::maneuver::N_DISCRETE + Switchgear::N + quality::N_DISCRETE + extremes::N_DISCRETE + energy::N_DISCRETE;
+pub const N_DISCRETE: usize = N_THR + crate::model::maneuver::N_DISCRETE + Switchgear::N + quality::N_DISCRETE + extremes::N_DISCRETE + energy::N_DISCRETE;
 /// Offset of the energy tracker in [`Plant::discrete`] (the last).
 const ENERGY_AT: usize = N_DISCRETE - energy::N_DISCRETE;
 /// Offset of the extremes tracker in [`Plant::discrete`].
@@ -162,7 +135,7 @@ impl Plant {
     /// Checks the parameters and derives the bases, the thruster sizing and the hull's
     /// similarity criteria (`derived.rs`).
     pub fn new(params: Params) -> Result<Plant, ModelError> {
-        let (params, warnings) = super::hull_estimate::apply(&params)?;
+        let (params, warnings) = crate::model::ship::hull_estimate::apply(&params)?;
         derived::validate(&params)?;
         external::validate(&params)?;
         let d = derived::derive(&params)?;
@@ -260,7 +233,7 @@ impl Plant {
         for (x, &r) in d.iter_mut().zip(&self.thr_ready) {
             *x = if r { 1.0 } else { 0.0 };
         }
-        const M: usize = N_THR + super::maneuver::N_DISCRETE;
+        const M: usize = N_THR + crate::model::maneuver::N_DISCRETE;
         d[N_THR..M].copy_from_slice(&self.tracker.to_array());
         d[M..M + Switchgear::N].copy_from_slice(&self.sw.to_array());
         d[M + Switchgear::N..EXTREMES_AT].copy_from_slice(&self.quality.to_array());
@@ -271,8 +244,8 @@ impl Plant {
 
     /// Restores the discrete state written by [`Plant::discrete`].
     pub fn set_discrete(&mut self, d: &[f64; N_DISCRETE]) -> Result<(), ModelError> {
-        const M: usize = N_THR + super::maneuver::N_DISCRETE;
-        let mut t = [0.0; super::maneuver::N_DISCRETE];
+        const M: usize = N_THR + crate::model::maneuver::N_DISCRETE;
+        let mut t = [0.0; crate::model::maneuver::N_DISCRETE];
         t.copy_from_slice(&d[N_THR..M]);
         let tracker = Tracker::from_array(&t)?;
         let mut w = [0.0; Switchgear::N];

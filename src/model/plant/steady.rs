@@ -27,7 +27,8 @@
 use super::{layout, Plant, StateVec, N_STATES};
 use crate::model::error::ModelError;
 use crate::model::io::{N_PROP, N_THR};
-use crate::model::{genset, hull, thruster};
+use crate::model::electrical::genset;
+use crate::model::hydro::{hull, thruster};
 use crate::solver::{newton, System};
 
 /// The Newton's tolerance: every solved derivative `|dy/dt|` at most this (per unit, or rad,

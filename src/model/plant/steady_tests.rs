@@ -1,7 +1,7 @@
 //! Tests of the steady-state initialisation (`steady.rs`).
 
 use super::*;
-use crate::model::vessel;
+use crate::model::ship::vessel;
 use crate::solver::{Rkm, Tolerances};
 
 /// A plant of `params` with both drives at `alpha` and `n_online` sets, initialized at t = 0.

@@ -5,8 +5,8 @@
 
 use super::{layout, Plant, StateVec, MAX_SETS, N_PROP, N_SET_ELEMENTS, N_THR};
 use crate::model::error::ModelError;
-use crate::model::protection::{self, Action, EventKind, Function, Relay, Trips};
-use crate::model::{genset, pms};
+use crate::model::electrical::protection::{self, Action, EventKind, Function, Relay, Trips};
+use crate::model::electrical::{genset, pms};
 
 /// Discrete state of the switchgear: breakers, relays, the record of trips, the PMS.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,8 +1,8 @@
 //! Tests of the assembled plant (the components have their own beside them).
 
 use super::*;
-use crate::model::pms;
-use crate::model::protection::EventKind;
+use crate::model::electrical::pms;
+use crate::model::electrical::protection::EventKind;
 use crate::solver::{Rkm, Tolerances};
 
 fn run(plant: &mut Plant, y: &mut StateVec, t: &mut f64, t_end: f64, dt: f64) {
@@ -376,7 +376,7 @@ fn discrete_state_round_trip_after_trips() {
     assert_eq!(other.quality, r.plant.quality);
     assert_eq!(other.energy, r.plant.energy);
     let mut bad = d;
-    bad[N_THR + super::super::maneuver::N_DISCRETE + 3 * MAX_SETS + N_PROP + 2 * N_SET_ELEMENTS + 2 * N_PROP] = 0.5;
+    bad[N_THR + crate::model::maneuver::N_DISCRETE + 3 * MAX_SETS + N_PROP + 2 * N_SET_ELEMENTS + 2 * N_PROP] = 0.5;
     assert!(other.set_discrete(&bad).is_err(), "a fractional trip count is refused");
 }
 
@@ -385,7 +385,7 @@ fn a_tandem_drive_with_one_motor_off_turns_one_shaft_carried_by_the_other() {
     // KVLCC2 (docs/mmg.md §3, tandem.rs): drive 1 at α_set = 1, drive 2 off. The shaft is one
     // rigid body: both speed states stay equal bit for bit, the idle motor's inverter is
     // blocked (no torque, no current) and the running motor carries the whole propeller.
-    let mut plant = Plant::new(crate::model::vessel::kvlcc2()).unwrap();
+    let mut plant = Plant::new(crate::model::ship::vessel::kvlcc2()).unwrap();
     plant.inputs.alpha_set = [1.0, 0.0];
     let mut y = plant.initial_state().unwrap();
     assert_eq!(y[layout::OMEGA_M], 1.0);
@@ -397,7 +397,7 @@ fn a_tandem_drive_with_one_motor_off_turns_one_shaft_carried_by_the_other() {
     let (run_, idle) = (&e.out.prop[0], &e.out.prop[1]);
     assert_eq!((idle.m_pu, idle.i_pu, idle.gamma_pu), (0.0, 0.0, 0.0), "{idle:?}");
     // quasi-steady shaft: the one motor's torque is both shares of the propeller's
-    let imbalance = e.dy[layout::OMEGA_M] / crate::model::motor::n_m(&plant.params.prop_motor, plant.bases());
+    let imbalance = e.dy[layout::OMEGA_M] / crate::model::electrical::motor::n_m(&plant.params.prop_motor, plant.bases());
     assert!(imbalance.abs() < 1e-3, "{imbalance}");
     assert!((run_.m_pu - 2.0 * run_.m_prop_pu).abs() < 0.01 * run_.m_pu, "{run_:?}");
     // the idle converter tracks the rotor: drive 2 commanded again picks the shaft up

@@ -4,13 +4,8 @@
 //! input as before.
 
 use super::{Meas, Params, Plant, N_PROP, N_THR};
-use crate::model::thrust_control::{self as tc, PodLimits};
-
-/// The static limits of a pod's speed reference: `converter.P_lim` and the torque of
-/// `converter.I_lim` (`PodLimits`).
-pub(super) fn pod_limits(p: &Params) -> PodLimits {
-    PodLimits { p_max: p.conv.p_lim, m_max: p.conv.i_lim }
-}
+use super::derived::pod_limits;
+use crate::model::hydro::thrust_control as tc;
 
 /// The thrusts the thrust set-points are clamped to (N, magnitudes).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -129,7 +124,8 @@ impl Plant {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{layout, Inputs, PlantParams, StateVec};
+    use crate::model::ship::{state::layout, params::PlantParams, state::StateVec};
+    use crate::model::io::Inputs;
     use super::*;
     use crate::solver::{Rkm, Tolerances, System};
 
@@ -139,7 +135,7 @@ mod tests {
     }
 
     fn run_to(plant: &mut Plant, y: &mut StateVec, t: &mut f64, t_end: f64) {
-        let mut rkm = Rkm::<{ super::super::N_STATES }>::new(Tolerances::default());
+        let mut rkm = Rkm::<{ crate::model::ship::state::N_STATES }>::new(Tolerances::default());
         while *t < t_end - 1e-9 {
             let te = (*t + 0.1).min(t_end);
             let inputs = plant.inputs;
@@ -176,7 +172,7 @@ mod tests {
         let o = plant.outputs(t, &y);
         assert_eq!(o.prop[0].thrust_available_n, 0.0);
         assert!(o.prop[1].thrust_available_n > 0.0);
-        let mut dy = [0.0; super::super::N_STATES];
+        let mut dy = [0.0; crate::model::ship::state::N_STATES];
         plant.rhs(t, &y, &mut dy).unwrap();
         assert!(dy[layout::ALPHA] < 0.0, "the tripped converter's frequency ramps down");
         // a blackout: nothing available anywhere

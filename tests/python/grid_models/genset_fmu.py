@@ -2,7 +2,7 @@
 
 Written with pythonfmu (``pythonfmu build -f genset_fmu.py``), independently of the
 ElectricShip crate, from its specification (docs/model.md §8) and the equations of
-``src/model/genset.rs``, with the same default parameters (the example vessel "Arcticaborg":
+``src/model/electrical/genset.rs``, with the same default parameters (the example vessel "Arcticaborg":
 2 × 1950 kW Wärtsilä 6L26 at 1000 rpm, 2 × 2250 kVA 690 V 50 Hz generators). The two share no
 code: this file is plain Python (``math`` only), integrated with a fixed-step RK4.
 
@@ -68,7 +68,7 @@ class GensetBus(Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        # ---- parameters (defaults: src/model/genset.rs, Params::default) ----
+        # ---- parameters (defaults: src/model/electrical/genset.rs, Params::default) ----
         self.n_sets = 2
         self.P_rated = 1950.0e3  # engine rated power P_D (W)
         self.n_rated_rpm = 1000.0

@@ -3,7 +3,7 @@ freedom, (P29)-(P34) of Yarovenko, Chernikov, Schumylo and Zaritska, "Mathematic
 transient modes of electric ships' propulsion complexes with thrusters".
 
 Written with pythonfmu (``pythonfmu build -f paper_hull_fmu.py``), ported to plain Python from
-docs/model.md §13 and ``src/model/hull.rs`` (it shares no code with the crate), and integrated
+docs/model.md §13 and ``src/model/hydro/hull.rs`` (it shares no code with the crate), and integrated
 with a fixed-step RK4 inside each communication step. Its parameters are the hull coefficients
 the FMU uses (a test reads them from ElectricShip's ``effective.hull.*`` and ``ship.*``); its
 inputs are ElectricShip's actuator forces ``actuators.X``, ``actuators.Y``, ``actuators.N``
