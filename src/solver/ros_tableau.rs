@@ -2,7 +2,7 @@
 //! partial differential algebraic equations of index 1", BIT Numer. Math. 45 (2005) 761–787)
 //! and its transformed form: the constants that both the method
 //! ([`rosenbrock`](super::rosenbrock)) and its stages' arithmetic
-//! ([`ros_stages`](super::ros_stages)) read, so neither imports the other.
+//! (`ros_stages.rs`) read, so neither imports the other.
 
 #![allow(clippy::excessive_precision)] // the digits as published
 
