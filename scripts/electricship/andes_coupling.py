@@ -2,7 +2,7 @@
 """ElectricShip coupled to ANDES (the ship's plant as a power-system model) vs. its own genset model.
 
 Runs a scenario twice — with ElectricShip's internal generator sets, and with `grid.external =
-true` and the plant in ANDES (scripts/andes_grid.py, docs/andes.md) at communication step h —
+true` and the plant in ANDES (scripts/electricship/andes_grid.py, docs/andes.md) at communication step h —
 and prints side by side the bus voltage and frequency extremes (tracked inside the FMU at every
 step: quality.*), the pods' torque, the PMS's state and the energy across the interface.
 
@@ -26,14 +26,13 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
-import andes_grid  # noqa: E402
-from fmu_instance import ShipFmu, default_fmu  # noqa: E402
+from electricship import andes_grid  # noqa: E402
+from electricship.fmu_instance import ShipFmu, default_fmu  # noqa: E402
 
 T_TRIP = 25.0
 EXTREMES = ["quality.U_min_pu", "quality.U_max_pu", "quality.f_min", "quality.f_max"]
@@ -163,7 +162,7 @@ def report(scenario: str, h: float, internal: dict, coupled: dict) -> list[str]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+    ap = argparse.ArgumentParser(prog="scripts/andes-coupling", description=__doc__.splitlines()[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="\n".join(__doc__.splitlines()[2:]))
     ap.add_argument("--scenario", default="start", choices=("start", "maneuver", "trip"),

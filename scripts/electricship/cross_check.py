@@ -23,12 +23,11 @@ a signal constant but for rounding noise is not held to its noise). Exit 1 when 
 
 from __future__ import annotations
 
-import os
+import argparse
 import sys
 from pathlib import Path
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
@@ -36,7 +35,7 @@ if __name__ == "__main__":
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "ElectricShip.fmu"
 OUT = ROOT / "docs" / "cross-check"
 STEP = 0.5          # s, communication step of both experiments
@@ -52,8 +51,7 @@ OUTPUTS = ["ship.x", "ship.y", "ship.psi", "ship.u", "ship.v", "ship.r", "ship.T
 
 def experiments(md):
     """name -> (input table, stop time)."""
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import trials
+    from electricship import trials
     inputs = [v for v in md.modelVariables if v.causality == "input"]
     stop = float(md.defaultExperiment.stopTime)
 
@@ -113,16 +111,27 @@ def compare(name) -> list[str]:
     return failures
 
 
+def doc_body() -> str:
+    """The docstring without its Usage paragraph: argparse writes the usage line."""
+    return __doc__.split("\n\n", 1)[1].strip()
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="scripts/cross-check", description=doc_body(),
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--write", action="store_true",
+                    help="regenerate the committed files of docs/cross-check/ instead of comparing with them")
+    return ap
+
+
 def main(argv) -> int:
-    if any(a in ("-h", "--help") for a in argv):
-        print(__doc__)
-        return 0
+    args = parser().parse_args(argv)
     if not FMU.is_file():
         print("[cross-check] error: build the FMU first: scripts/build-fmu", file=sys.stderr)
         return 1
     import fmpy
     md = fmpy.read_model_description(str(FMU))
-    if "--write" in argv:
+    if args.write:
         for name, (table, stop) in experiments(md).items():
             write(name, table, stop, simulate(table, stop))
         return 0

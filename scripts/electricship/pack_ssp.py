@@ -34,13 +34,14 @@ The archive is deterministic (fixed time stamps, fixed order).
 
 from __future__ import annotations
 
+import argparse
 import sys
 import zipfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
@@ -111,12 +112,24 @@ def ssd(set_name: str, description: str, connectors, exp) -> str:
     return "\n".join(lines)
 
 
+def doc_body() -> str:
+    """The docstring without its Usage paragraph: argparse writes the usage line."""
+    return __doc__.split("\n\n", 1)[1].strip()
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="scripts/pack-ssp", description=doc_body(),
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("fmu", nargs="?", type=Path, default=ROOT / "target" / "fmu" / "ElectricShip.fmu",
+                    help="the FMU to pack (default target/fmu/ElectricShip.fmu)")
+    ap.add_argument("out", nargs="?", type=Path, default=ROOT / "target" / "fmu" / "ElectricShip.ssp",
+                    help="the SSP package to write (default target/fmu/ElectricShip.ssp)")
+    return ap
+
+
 def main(argv: list[str]) -> int:
-    if any(a in ("-h", "--help") for a in argv):
-        print(__doc__)
-        return 0
-    fmu = Path(argv[0]) if argv else ROOT / "target" / "fmu" / "ElectricShip.fmu"
-    out = Path(argv[1]) if len(argv) > 1 else ROOT / "target" / "fmu" / "ElectricShip.ssp"
+    args = parser().parse_args(argv)
+    fmu, out = args.fmu, args.out
     if not fmu.is_file():
         print(f"[pack-ssp] error: {fmu} is missing: run scripts/build-fmu", file=sys.stderr)
         return 1

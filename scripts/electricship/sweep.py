@@ -34,17 +34,17 @@ import contextlib
 import itertools
 import os
 import sys
+import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import venv_python  # noqa: E402
+from electricship import venv_python
+from electricship.paths import PACKAGE, ROOT
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
-from fmu_instance import default_fmu  # noqa: E402
-from sweep_runs import PSEUDO, run_point, run_shipped_point  # noqa: E402
+from electricship.fmu_instance import default_fmu  # noqa: E402
+from electricship.sweep_runs import PSEUDO, run_point, run_shipped_point  # noqa: E402
 
 DEFAULT_AXES = {"plant.K_TR": [0.05, 0.10, 0.15, 0.20, 0.25], "alpha": [0.2, 0.3, 0.4, 0.5, 0.6],
                 "n_online": [1, 2]}
@@ -120,11 +120,24 @@ def shipped_name(fmu: str) -> str:
     return f"{stem}-{digest}{ext}"
 
 
+def package_zip(folder: str) -> str:
+    """This package's modules as FOLDER/electricship.zip, which Dask's upload_file puts on every
+    worker's import path: the workers run the client's code, installed or not there."""
+    import zipfile
+
+    path = os.path.join(folder, "electricship.zip")
+    with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        for name in sorted(os.listdir(PACKAGE)):
+            if name.endswith(".py"):
+                zf.write(os.path.join(PACKAGE, name), f"electricship/{name}")
+    return path
+
+
 @contextlib.contextmanager
 def dask_client(workers: int, scheduler: str | None, fmu: str):
     """(Client, the FMU's name on the workers): a Client of the cluster at `scheduler`, or of a
-    new LocalCluster of `workers` processes (one thread each). fmu_instance.py and sweep_runs.py
-    are uploaded to every worker, and the FMU's bytes are shipped by Dask itself (a
+    new LocalCluster of `workers` processes (one thread each). The package (package_zip) is
+    uploaded to every worker, and the FMU's bytes are shipped by Dask itself (a
     distributed UploadFile worker plugin, also run on workers that join later) into each
     worker's local directory: the workers need no file system shared with this process."""
     from dask.distributed import Client, LocalCluster
@@ -140,8 +153,8 @@ def dask_client(workers: int, scheduler: str | None, fmu: str):
         client = Client(cluster)
     plugin = None
     try:
-        for name in ("fmu_instance.py", "sweep_runs.py"):  # the workers import run_point by name
-            client.upload_file(os.path.join(HERE, name))
+        with tempfile.TemporaryDirectory(prefix="sweep-pkg-") as tmp:  # the workers import run_point by name
+            client.upload_file(package_zip(tmp))
         shipped = shipped_name(fmu)
         upload = UploadFile(fmu, load=False)
         upload.filename = shipped
@@ -225,14 +238,14 @@ def contour_maps(df, axes: dict, out: str) -> list[str]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+    ap = argparse.ArgumentParser(prog="scripts/sweep", description=__doc__.splitlines()[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="\n".join(__doc__.splitlines()[2:]))
     ap.add_argument("--param", action="append", metavar="NAME=v1,v2,...", help="an axis of the grid")
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster workers (default 2)")
     ap.add_argument("--scheduler", help="address of an existing Dask scheduler (instead of a LocalCluster)")
     ap.add_argument("--serial", action="store_true", help="run in this process, no Dask")
-    ap.add_argument("--out", default=os.path.join(os.path.dirname(HERE), "out", "sweep"),
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "sweep"),
                     help="directory of sweep.parquet and the maps (default out/sweep)")
     ap.add_argument("--plots", action="store_true", help="write the contour maps as PNGs")
     ap.add_argument("--fmu", default=default_fmu(), help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")

@@ -4,31 +4,25 @@ from your tool": "ANDES", "Dask sweep").
 """
 from __future__ import annotations
 
-import importlib.machinery
-import importlib.util
+import importlib
 import json
 import os
 import re
 import shlex
 import struct
 import subprocess
-import sys
 
 import pytest
 
 from conftest import ROOT
 
 SCRIPTS = ROOT / "scripts"
-sys.path.insert(0, str(SCRIPTS))
 
 
 def load_script(name: str):
-    """A script without the .py suffix, imported as a module."""
-    loader = importlib.machinery.SourceFileLoader(name.replace("-", "_"), str(SCRIPTS / name))
-    spec = importlib.util.spec_from_loader(loader.name, loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    """The package's module behind the command scripts/NAME (electricship.andes_coupling for
+    scripts/andes-coupling)."""
+    return importlib.import_module("electricship." + name.replace("-", "_"))
 
 
 def readme_example(subsection: str) -> list[str]:
@@ -167,7 +161,7 @@ def test_readme_sweep_example_writes_parquet_and_maps(fmu_path, tmp_path):
 
 @pytest.mark.parametrize("script", ["sweep", "andes-coupling"])
 def test_help_answers_at_once(script, tmp_path):
-    proc = subprocess.run([sys.executable, str(SCRIPTS / script), "--help"], capture_output=True, text=True,
+    proc = subprocess.run([str(SCRIPTS / script), "--help"], capture_output=True, text=True,
                           timeout=60, cwd=tmp_path)
     assert proc.returncode == 0 and "usage" in proc.stdout.lower()
     assert list(tmp_path.iterdir()) == []

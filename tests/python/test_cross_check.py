@@ -5,8 +5,7 @@ of each signal's range (scripts/cross-check TOLERANCE)."""
 
 from __future__ import annotations
 
-import importlib.machinery
-import importlib.util
+import importlib
 import shutil
 from pathlib import Path
 
@@ -16,11 +15,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def load_cross_check():
-    loader = importlib.machinery.SourceFileLoader("cross_check", str(ROOT / "scripts" / "cross-check"))
-    spec = importlib.util.spec_from_loader("cross_check", loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
+    return importlib.import_module("electricship.cross_check")
 
 
 cc = load_cross_check()

@@ -1,4 +1,4 @@
-"""The OSP dp-ship demo with ElectricShip in the loop (examples/osp/dp-ship/, scripts/dp_cosim.py):
+"""The OSP dp-ship demo with ElectricShip in the loop (examples/osp/dp-ship/, scripts/electricship/dp_cosim.py):
 120 s of station keeping in libcosim, OSOM's position driven by the thrust ElectricShip delivers.
 
 * the vessel holds its position: the largest distance from the reference over the 120 s stays
@@ -15,15 +15,13 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import dp_cosim as d  # noqa: E402
+from electricship import dp_cosim as d  # noqa: E402
 
 T_END = 120.0
 BOUND_M = 2.0

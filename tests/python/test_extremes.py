@@ -3,16 +3,12 @@ step and located event, so the electrical report built on them does not depend o
 step: the paper's maneuver (two sets, K_TR = 0.15) to T = 20, sampled every 0.5 s and every 0.05 s."""
 from __future__ import annotations
 
-import os
 import re
-import sys
 
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import scenarios as S  # noqa: E402
+from electricship import scenarios as S  # noqa: E402
 
 import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
 

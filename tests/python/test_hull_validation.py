@@ -1,6 +1,6 @@
 """hull.estimate held to published hulls (docs/mmg.md section 5a, scripts/validate-estimate).
 
-For KVLCC2, KCS, Seiun Maru and the S-175 (scripts/published_hulls.py, with their sources) the
+For KVLCC2, KCS, Seiun Maru and the S-175 (scripts/electricship/published_hulls.py, with their sources) the
 FMU's MMG hull runs once with the published coefficients and once with only the particulars and
 hull.estimate = true, the ship's own rudder, screw and drive in both. The tolerances were fixed
 BEFORE the hulls other than KVLCC2 were run, and are not widened:
@@ -26,15 +26,13 @@ FMU's warnings agree with that for every hull.
 """
 from __future__ import annotations
 
-import sys
 
 import pytest
 
-from conftest import ROOT, WARNING, LogRecorder
+from conftest import WARNING, LogRecorder
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import published_hulls  # noqa: E402
-import validate_estimate as ve  # noqa: E402
+from electricship import published_hulls  # noqa: E402
+from electricship import validate_estimate as ve  # noqa: E402
 
 TURN_REL = 0.25  # fixed before the runs (module doc)
 OVERSHOOT1_DEG = 5.0  # fixed before the runs (module doc)

@@ -1,5 +1,5 @@
 """KVLCC2 (vessel.preset = 1, MMG standard method) through fmpy and scripts/run-trial's code
-(scripts/run_trial.py: the one way to run a trial): 35 deg turning both sides by the rudder and
+(scripts/electricship/run_trial.py: the one way to run a trial): 35 deg turning both sides by the rudder and
 the 10/10, 20/20 zig-zag executed inside the FMU (maneuver.kind = 1, the rudder commanded by the
 model, its reversals located by the integrator), the indicators the FMU's own located ones, against
 
@@ -11,10 +11,10 @@ model, its reversals located by the integrator), the indicators the FMU's own lo
   follows the set-point with a 0.5 s lag inside the 2.32 deg/s rate limit, and its turning
   diameter is the least-squares circle of the last 40 % of the run (the reference: 2U/|r| over
   540-720 deg); the reference switches its zig-zag at its 0.25 s steps;
-* the published results (scripts/kvlcc2_published.py, docs/mmg.md section 6.1): Yasukawa &
+* the published results (scripts/electricship/kvlcc2_published.py, docs/mmg.md section 6.1): Yasukawa &
   Yoshimura 2015's MMG simulation (its Tables 4-5, as quoted in two independent transcriptions)
   and the free-running tests of the SIMMAN 2008 workshop, 35 deg turning and 10/10, 20/20 zig-zag
-  by MARIN and 10/10 by HSVA, measured from their data files (scripts/simman_indicators.py);
+  by MARIN and 10/10 by HSVA, measured from their data files (scripts/electricship/simman_indicators.py);
 * the IMO manoeuvring standards (Resolution MSC.137(76), 2002): advance <= 4.5 L, tactical
   diameter <= 5 L, 10/10 first overshoot <= 20 deg and second <= 40 deg (L/V = 40 s >= 30 s),
   20/20 first overshoot <= 25 deg.
@@ -23,20 +23,16 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import kvlcc2_published as pub  # noqa: E402
+from electricship import kvlcc2_published as pub  # noqa: E402
 import mmg_reference as ref  # noqa: E402
-import run_trial  # noqa: E402
+from electricship import run_trial  # noqa: E402
 
 SIDES = ("starboard", "port")
 
@@ -76,7 +72,7 @@ def test_zigzag_matches_the_published_mmg_model(zigzag, angle, side):
 
 @pytest.mark.parametrize("side", SIDES)
 def test_turning_35_against_the_published_simulation_and_free_running_tests(turning, side):
-    """scripts/kvlcc2_published.py: Yasukawa & Yoshimura 2015's MMG simulation (quoted) and MARIN's
+    """scripts/electricship/kvlcc2_published.py: Yasukawa & Yoshimura 2015's MMG simulation (quoted) and MARIN's
     free-running tests (SIMMAN 2008 data files); 10 % (its docstring says why). Measured: starboard
     -7.0 / -7.4 % (MMG), -0.7 / -6.6 % (MARIN); port -5.2 / -5.0 %, +2.0 / +1.2 %."""
     got = turning[side][0]
@@ -123,7 +119,7 @@ def test_the_rudder_zigzag_does_not_depend_on_the_communication_step(fmu_path, z
 
 
 def test_imo_manoeuvring_standards_are_met(turning, zigzag):
-    import standard_trials as st
+    from electricship import standard_trials as st
 
     lim = st.imo_limits(320.0, 15.5 * 1852 / 3600)
     assert st.in_scope(320.0) and lim["L_over_V_s"] >= 30.0  # the >= 30 s rows of MSC.137(76)
@@ -152,8 +148,7 @@ def test_the_drive_holds_the_self_propulsion_rpm_through_the_turn(turning):
 def test_run_trial_prints_the_kvlcc2_indicators_as_json(fmu_path, tmp_path):
     """--json keeps the IMO verdicts (in scope for the 320 m tanker) and the published-results
     comparison, and names the CSV it wrote."""
-    script = str(ROOT / "scripts" / "run_trial.py")
-    out = subprocess.run([sys.executable, script, "--vessel", "kvlcc2", "--maneuver", "zigzag", "--angle", "10",
+    out = subprocess.run([sys.executable, "-m", "electricship.run_trial", "--vessel", "kvlcc2", "--maneuver", "zigzag", "--angle", "10",
                           "--json", "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)],
                          capture_output=True, text=True, check=True, cwd=str(tmp_path)).stdout
     r = json.loads(out)
@@ -211,11 +206,8 @@ def test_the_hull_comparison_of_docs_mmg_md(fmu_path):
     """docs/mmg.md section 7: the paper's maneuver at K_TR = 0.15 with either hull (regression
     pins of the documented D_C, 2 %): the MMG hull turns 1.9 times tighter (re-pinned after the suction model
     changed to the momentum jet speed: 1.764 -> 2.125)."""
-    import importlib.util
+    from electricship import compare_hulls as ch
 
-    spec = importlib.util.spec_from_file_location("compare_hulls", ROOT / "scripts" / "compare-hulls.py")
-    ch = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(ch)
     runs = ch.run_all(str(fmu_path), [0.15])
     rows = {name: ind for name, _, ind, *_ in runs}
     assert rows["paper"].turning_diameter == pytest.approx(4.000, rel=0.02)

@@ -1,13 +1,10 @@
-"""The main job (scripts/maneuver.py) end to end: the indicator table with the tactical diameter from
+"""The main job (scripts/electricship/maneuver.py) end to end: the indicator table with the tactical diameter from
 the continued run, and the two figures."""
 from __future__ import annotations
 
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import maneuver  # noqa: E402
+from electricship import maneuver  # noqa: E402
 
 import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
 

@@ -1,6 +1,6 @@
 """Cross-check of the FMU against an independent peer of the generator-set equations
 (tests/python/peer_genset.py, scipy solve_ivp) under a hotel load step. The speeds side by
-side are a benchmark, not a test: scripts/bench_peer.py (docs/performance.md)."""
+side are a benchmark, not a test: scripts/electricship/bench_peer.py (docs/performance.md)."""
 from __future__ import annotations
 
 import numpy as np

@@ -4,7 +4,7 @@ the bow thruster started at full pitch (gamma_set = pitch_set = 1) to T = 40, at
 (the paper's Fig. 6 case). Both sides at tight tolerances; the track, heading, ship velocities,
 propulsion and thruster motor speed and torque, the thruster's side force, bus voltage and
 frequency are compared every second (every 0.1 s over the thruster's start). The speeds side
-by side are a benchmark, not a test: scripts/bench_peer.py (docs/performance.md)."""
+by side are a benchmark, not a test: scripts/electricship/bench_peer.py (docs/performance.md)."""
 from __future__ import annotations
 
 import numpy as np

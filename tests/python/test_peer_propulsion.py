@@ -3,7 +3,7 @@ run (tests/python/peer_propulsion.py, scipy solve_ivp): the acceleration phase o
 maneuver, T = 0…15 (146 s), both converters at alpha_set = 0.3, thrusters off. Both sides at
 tight tolerances; the track, ship speed, motor speed and torque, bus voltage and frequency are
 compared every second. The speeds side by side are a benchmark, not a test:
-scripts/bench_peer.py (docs/performance.md)."""
+scripts/electricship/bench_peer.py (docs/performance.md)."""
 from __future__ import annotations
 
 import numpy as np

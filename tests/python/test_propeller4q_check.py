@@ -10,11 +10,10 @@ import json
 import subprocess
 import sys
 
-from conftest import ROOT
 
 
 def test_the_fourier_set_is_a_b4_70_at_pitch_ratio_1_in_the_first_quadrant():
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "propeller4q_check.py"), "--json"],
+    proc = subprocess.run([sys.executable, "-m", "electricship.propeller4q_check", "--json"],
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr
     r = json.loads(proc.stdout)

@@ -2,20 +2,17 @@
 paper's maneuver (Fig. 6).
 
 Every run goes through the built FMU (target/fmu/ElectricShip.fmu) with fmpy's simulate_fmu, the
-same way a user runs it. The maneuver and D_C are those of scripts/trials.py (docs/model.md §16a).
+same way a user runs it. The maneuver and D_C are those of scripts/electricship/trials.py (docs/model.md §16a).
 """
 from __future__ import annotations
 
 import os
-import sys
 
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import maneuver  # noqa: E402
-import trials  # noqa: E402
+from electricship import maneuver  # noqa: E402
+from electricship import trials  # noqa: E402
 
 import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
 FMU = trials.FMU
@@ -180,9 +177,9 @@ def sweep(md):
 def test_calibrated_point_d_c_at_ktr_015(sweep):
     d = sweep[0.15].turning_diameter
     assert abs(d - 4.0) <= 0.05 * 4.0, d  # the issue's acceptance band
-    # hull.C66 was calibrated to this point (scripts/calibrate.py, to 1e-4 relative): a model
+    # hull.C66 was calibrated to this point (scripts/electricship/calibrate.py, to 1e-4 relative): a model
     # change that moves it must be followed by a new calibration
-    assert abs(d - 4.0) <= 2e-3 * 4.0, f"D_C(0.15) = {d}: rerun scripts/calibrate.py"
+    assert abs(d - 4.0) <= 2e-3 * 4.0, f"D_C(0.15) = {d}: rerun scripts/electricship/calibrate.py"
 
 
 def test_prediction_d_c_at_ktr_020(sweep):

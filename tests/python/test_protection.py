@@ -1,20 +1,16 @@
 """Protection, power management and quality of supply (docs/model.md §15) through the built FMU with fmpy:
-the scenarios of scripts/scenarios.py (class load tests on one set, the paper's maneuver on two sets
+the scenarios of scripts/electricship/scenarios.py (class load tests on one set, the paper's maneuver on two sets
 and on one, a set trip in the turn with and without the power management, a blocked thruster start
 released by the standby set), the trip-time independence of the communication step, the event log,
 and the FMU state across a trip."""
 from __future__ import annotations
 
-import os
-import sys
 
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import scenarios as S  # noqa: E402
-import trials  # noqa: E402
+from electricship import scenarios as S  # noqa: E402
+from electricship import trials  # noqa: E402
 
 import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
 
@@ -364,7 +360,7 @@ def test_trip_log_and_fmu_state_across_a_pending_trip(new_sim):
 # ------------------------------------------------------------------ item 5: the main job's report
 
 def test_main_job_prints_the_electrical_section(fmu, tmp_path, capsys):
-    import maneuver
+    from electricship import maneuver
 
     assert maneuver.main(["--ktr", "0.15", "--no-plots", "--out", str(tmp_path), "--fmu", fmu]) == 0
     text = capsys.readouterr().out

@@ -1,4 +1,4 @@
-"""scripts/simman_indicators.py on synthetic SIMMAN 2008 files whose indicators are known in closed
+"""scripts/electricship/simman_indicators.py on synthetic SIMMAN 2008 files whose indicators are known in closed
 form (no FMU): a straight run, then a circle of radius R (advance = transfer = R, tactical
 diameter = 2 R from the rudder execute; the advance from the record's start adds the straight
 run), and a zig-zag whose heading swings +-25 deg about a course 1 deg off heading 0 (overshoots
@@ -13,10 +13,8 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import simman_indicators as si  # noqa: E402
+from electricship import simman_indicators as si  # noqa: E402
 
 U, R, T_EXEC = 8.0, 500.0, 5.0
 
@@ -87,6 +85,6 @@ def test_hsva_files_are_model_scale_and_other_files_are_refused(tmp_path):
     other.write_text("time x y\n0 0 0\n")
     with pytest.raises(si.FormatError):
         si.load(str(other))
-    run = subprocess.run([sys.executable, str(ROOT / "scripts" / "simman_indicators.py"), str(other)],
+    run = subprocess.run([sys.executable, "-m", "electricship.simman_indicators", str(other)],
                          capture_output=True, text=True)
     assert run.returncode == 2 and "neither a MARIN nor an HSVA" in run.stderr

@@ -5,8 +5,6 @@ the times RKM locates them (docs/model.md §16.3, §16.5, §16.7)."""
 
 from __future__ import annotations
 
-import os
-import sys
 
 import numpy as np
 import pytest
@@ -14,8 +12,7 @@ from fmpy.fmi1 import FMICallException
 
 from conftest import ALPHA
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
-import scenarios as S  # noqa: E402
+from electricship import scenarios as S  # noqa: E402
 
 T, H = 30.0, 0.1
 WATCHED = ["ship.x", "ship.u", "bus.U_pu", "propulsion[1].omega_pu", "propulsion[1].I_pu"]

@@ -26,8 +26,18 @@ ROOT = Path(__file__).resolve().parents[2]
 SSP = ROOT / "target" / "fmu" / "ElectricShip.ssp"
 SSP_SCHEMAS = Path(fmpy.__file__).parent / "ssp" / "schema"
 SSV_NS = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
-sys.path.insert(0, str(ROOT / "examples"))
-import ssp_run  # noqa: E402
+
+def load_example(name: str):
+    """examples/NAME.py imported by its file (the examples are scripts, not a package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+ssp_run = load_example("ssp_run")
 
 
 @pytest.fixture(scope="module")

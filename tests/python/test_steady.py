@@ -5,17 +5,15 @@ alpha 1) holds its bus within +-0.05 Hz and +-0.005 U_r for its first 60 s with 
 operating point beyond the plant is refused at fmi2ExitInitializationMode with the reason."""
 from __future__ import annotations
 
-import sys
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import ALPHA, ERROR, OK, ROOT, LogRecorder, status_of
+from conftest import ALPHA, ERROR, OK, LogRecorder, status_of
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import standard_trials as st  # noqa: E402
-import sweep_runs  # noqa: E402
+from electricship import standard_trials as st  # noqa: E402
+from electricship import sweep_runs  # noqa: E402
 
 KVLCC2 = {"vessel.preset": 1, ALPHA[0]: 1.0, ALPHA[1]: 1.0, "plant.n_online": 2}
 OUT = ["bus.f", "bus.U_pu", "ship.u", "ship.v", "ship.r", "genset[1].rack_pu", "genset[1].omega_pu",

@@ -17,15 +17,12 @@ yaw_moment / (thrust x_h L).
 from __future__ import annotations
 
 import os
-import sys
 
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import maneuver  # noqa: E402
-import trials  # noqa: E402
+from electricship import maneuver  # noqa: E402
+from electricship import trials  # noqa: E402
 
 import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
 

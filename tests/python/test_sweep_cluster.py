@@ -19,7 +19,6 @@ import pytest
 from conftest import ROOT
 
 SCRIPTS = ROOT / "scripts"
-sys.path.insert(0, str(SCRIPTS))
 
 
 def bits(rows: list[dict]) -> list[tuple]:
@@ -72,15 +71,10 @@ def cluster(tmp_path):
 
 
 def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(cluster, fmu_path, tmp_path):
-    import importlib.machinery
-    import importlib.util
-
     import pandas as pd
 
     address, home = cluster
-    loader = importlib.machinery.SourceFileLoader("sweep", str(SCRIPTS / "sweep"))
-    sweep = importlib.util.module_from_spec(importlib.util.spec_from_loader("sweep", loader))
-    loader.exec_module(sweep)
+    from electricship import sweep
     points = sweep.grid_points({"plant.K_TR": [0.1, 0.2], "alpha": [0.3, 0.5]})
 
     # the submitting side's FMU: a copy that is gone before the first run is submitted
@@ -90,7 +84,7 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
     shutil.copyfile(fmu_path, copy)
 
     def opened(dask_worker):
-        import sweep_runs  # uploaded to the worker by scripts/sweep
+        from electricship import sweep_runs  # the package scripts/sweep uploaded to the worker
 
         return dask_worker.local_directory, sorted(sweep_runs._INSTANCES)
 
@@ -115,7 +109,7 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
 
     # the command line against the same cluster: the same rows
     out = tmp_path / "out"
-    proc = subprocess.run([sys.executable, str(SCRIPTS / "sweep"), "--scheduler", address, "--fmu", str(fmu_path),
+    proc = subprocess.run([str(SCRIPTS / "sweep"), "--scheduler", address, "--fmu", str(fmu_path),
                            "--param", "plant.K_TR=0.1,0.2", "--param", "alpha=0.3,0.5", "--out", str(out)],
                           capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -129,14 +123,9 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
 def test_sweep_refuses_a_worker_of_several_threads_with_the_reason(fmu_path):
     """One FMU instance per worker process serves one run at a time: a worker of two threads
     would run two points on it at once, so the run is refused, saying how to start the worker."""
-    import importlib.machinery
-    import importlib.util
-
     from dask.distributed import LocalCluster
 
-    loader = importlib.machinery.SourceFileLoader("sweep", str(SCRIPTS / "sweep"))
-    sweep = importlib.util.module_from_spec(importlib.util.spec_from_loader("sweep", loader))
-    loader.exec_module(sweep)
+    from electricship import sweep
     with LocalCluster(n_workers=1, threads_per_worker=2, processes=True, dashboard_address=None,
                       silence_logs=50) as cluster:
         with pytest.raises(RuntimeError, match=r"runs 2 threads.*--nthreads 1"):

@@ -3,13 +3,10 @@ reason and the heading turned, never the FMU's placeholder 0 (docs/sweep.md, the
 from __future__ import annotations
 
 import math
-import sys
 
-from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
 
-import sweep_runs  # noqa: E402
+from electricship import sweep_runs  # noqa: E402
 
 
 def test_a_tactical_diameter_not_reached_is_nan_with_the_reason_and_a_reached_one_a_figure(fmu_path):

@@ -1,4 +1,4 @@
-"""The standard trials (scripts/run-trial, scripts/standard_trials.py) through fmpy: every maneuver
+"""The standard trials (scripts/run-trial, scripts/electricship/standard_trials.py) through fmpy: every maneuver
 runs to its end; port mirrors starboard; the FMU's indicators (located inside the integrator step)
 match those measured from the sampled track within the sampling error; the zig-zag executed by the
 FMU gives the same overshoots at communication steps of 0.05 s and 1 s; --json prints exactly the
@@ -11,7 +11,6 @@ import json
 import os
 import math
 import subprocess
-import sys
 
 import fmpy
 import numpy as np
@@ -19,9 +18,8 @@ import pytest
 
 from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import run_trial  # noqa: E402
-import standard_trials as st  # noqa: E402
+from electricship import run_trial  # noqa: E402
+from electricship import standard_trials as st  # noqa: E402
 
 JSON_KEYS = ["advance_L", "transfer_L", "tactical_diameter_L", "turning_diameter_L", "overshoot1_deg",
              "overshoot2_deg", "head_reach_L", "lateral_deviation_L", "stop_time_s"]
@@ -192,7 +190,7 @@ def test_the_paper_maneuver_runs_at_the_main_jobs_k_tr(fmu_path, tmp_path, capsy
     d = json.loads(capsys.readouterr().out)
     assert abs(d["turning_diameter_L"] - 4.0) < 0.05, d
     # run on to T = 65 as the main job's continued run: its tactical diameter, advance and transfer
-    import maneuver
+    from electricship import maneuver
 
     res, length, _ = maneuver.run(str(fmu_path), 0.15, stop_T=65.0)
     for key, n in (("tactical_diameter_L", "maneuver.tactical_diameter"), ("advance_L", "maneuver.advance"),

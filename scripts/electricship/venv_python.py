@@ -1,17 +1,22 @@
-"""Re-executes a script under the project's .venv Python (made by scripts/setup) when it was
-started by another one, so that `scripts/<name>` works without activating the venv."""
+"""Re-executes a module of the package under the project's .venv Python (made by scripts/setup)
+when it was started by another one, so that `python3 -m electricship.<module>` works without
+activating the venv; and answers --help before the heavy imports."""
 from __future__ import annotations
 
 import os
 import sys
 
-VENV = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), ".venv")
+VENV = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), ".venv")
 
 
 def ensure() -> None:
+    """Under another Python than .venv's: runs the same module (`-m electricship.<module>`, its
+    name from __main__'s spec) with the same arguments under .venv's Python instead."""
     python = os.path.join(VENV, "bin", "python")
     if os.path.exists(python) and os.path.realpath(sys.prefix) != os.path.realpath(VENV):
-        os.execv(python, [python] + sys.argv)
+        spec = getattr(sys.modules.get("__main__"), "__spec__", None)
+        target = ["-m", spec.name] if spec is not None and spec.name else [sys.argv[0]]
+        os.execv(python, [python, *target, *sys.argv[1:]])
 
 
 def help_first(doc: str | None) -> None:
@@ -41,7 +46,7 @@ def usage_first(doc: str | None) -> str:
 
 
 def library_module(doc: str | None) -> None:
-    """For a module of scripts/ that other scripts import: run as a command it only explains itself."""
+    """For a module of the package that the commands import: run as a command it only explains itself."""
     print((doc or "").strip())
     print(f"\n{os.path.basename(sys.argv[0])} is a module of the scripts above, not a command of its own.")
     sys.exit(0)

@@ -1,4 +1,4 @@
-"""Figures and CSV of one standard trial (scripts/run_trial.py): the track with ship outlines and the
+"""Figures and CSV of one standard trial (scripts/electricship/run_trial.py): the track with ship outlines and the
 indicators drawn on it, and the time histories (heading and azimuth with the zig-zag's switching
 levels; speeds; currents; bus voltage and frequency with the relays' settings)."""
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 

@@ -40,16 +40,14 @@ import json
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 venv_python.help_first(__doc__)
 venv_python.ensure()
 
 import numpy as np  # noqa: E402
 
-import dp_cosim as d  # noqa: E402
+from electricship import dp_cosim as d  # noqa: E402
 
 T_SET_OFF = 120.0  # bow-start: set 2 taken off the bus (plant.n_online 2 -> 1)
 T_BOW_REQUEST = 150.0  # bow-start: ThMPC's bow-thruster command reaches ElectricShip (start request)
@@ -177,7 +175,7 @@ def read_csv(path: str) -> dict:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="scripts/dp-demo", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", default="ideal,electric,trip,trip-nopms,bow-start",
                     help="comma-separated runs to make (see Runs above; default: all five)")
     ap.add_argument("--duration", type=float, default=600.0, help="simulated time of each run (s; default 600)")
@@ -206,7 +204,7 @@ def main(argv: list[str]) -> int:
         figs[k] = figures(k, results[k], a.trip_time, results.get("electric"))
         if not a.json:
             print(json.dumps(figs[k], indent=1))
-    import dp_plot
+    from electricship import dp_plot
     lim = dp_plot.limits(d.ES_FMU)
     main_runs = {k: results[k] for k in ("ideal", "electric") if k in results}
     if main_runs:

@@ -18,7 +18,7 @@ the fastest and against each scipy method, and every run's largest relative diff
 compared outputs) to the peer at rtol 1e-10 (LSODA). What the peers cover is said in their
 docstrings. Writes nothing.
 
-Usage: scripts/bench_peer.py [--fmu PATH] [--scenario hotel|straight|maneuver|all] [--rtol 1e-6] [--repeats 3]
+Usage: .venv/bin/python -m electricship.bench_peer [--fmu PATH] [--scenario hotel|straight|maneuver|all] [--rtol 1e-6] [--repeats 3]
 """
 from __future__ import annotations
 
@@ -30,8 +30,7 @@ import tempfile
 import time
 
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
@@ -39,11 +38,26 @@ if __name__ == "__main__":
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "python"))
-from peer_genset import GensetPeer  # noqa: E402
-from peer_maneuver import ManeuverPeer  # noqa: E402
-from peer_propulsion import StraightRunPeer  # noqa: E402
+from electricship.paths import ROOT  # noqa: E402
+
+
+def peer_module(name: str):
+    """tests/python/NAME.py (the test suite's independent peer models) imported by its file, under
+    its own name (the peers import one another by it), without a sys.path edit."""
+    import importlib.util
+
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, os.path.join(ROOT, "tests", "python", f"{name}.py"))
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
+
+
+# in the order of their imports: peer_propulsion imports peer_genset, peer_maneuver both
+GensetPeer = peer_module("peer_genset").GensetPeer
+StraightRunPeer = peer_module("peer_propulsion").StraightRunPeer
+ManeuverPeer = peer_module("peer_maneuver").ManeuverPeer
 
 HOTEL = dict(t_step=1.0, t_end=20.0, h=0.1, scale0=1.0, scale1=2.0,
              names=["genset[1].omega_pu", "bus.U_pu", "genset[1].rack_pu", "genset[1].E_fd_pu"])
@@ -191,7 +205,7 @@ def scenario(name, md, unzip, start, a):
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.bench_peer", description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")),
                     help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")

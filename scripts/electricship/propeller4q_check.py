@@ -19,14 +19,19 @@ checked: no independent transcription of the four-quadrant tables was at hand (d
 """
 from __future__ import annotations
 
+import argparse
+import glob
 import json
 import math
 import os
 import re
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SOURCE = os.path.join(ROOT, "src", "model", "propeller4q.rs")
+from electricship.paths import ROOT
+
+# src/model/propeller4q.rs, or wherever under src/model/ the model's rooms put it
+SOURCE = next(iter(sorted(glob.glob(os.path.join(ROOT, "src", "model", "**", "propeller4q.rs"), recursive=True))),
+              os.path.join(ROOT, "src", "model", "propeller4q.rs"))
 K07 = 0.7 * math.pi
 J_FIT = [0.05 * i for i in range(19)]          # 0 ... 0.9
 
@@ -113,12 +118,22 @@ def check() -> dict:
             "best_fit": {"P_D": best[1], "AE_A0": best[2], "rms": best[0]}}
 
 
+def doc_body() -> str:
+    """The docstring without its Usage paragraph: argparse writes the usage line."""
+    return __doc__.split("\n\n", 1)[1].strip()
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.propeller4q_check", description=doc_body(),
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
+    return ap
+
+
 def main(argv: list[str]) -> int:
-    if {"-h", "--help"} & set(argv):
-        print(__doc__.strip())
-        return 0
+    args = parser().parse_args(argv)
     r = check()
-    if "--json" in argv:
+    if args.json:
         print(json.dumps(r))
         return 0
     print("Four-quadrant Fourier set (propeller4q.rs), first quadrant, against the Wageningen B-series")

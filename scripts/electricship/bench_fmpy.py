@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """The share of an fmpy run's wall time spent inside the FMU (docs/performance.md).
 
-Runs the paper's maneuver (T = 0 ... 40, the input table of scripts/trials.py) through
+Runs the paper's maneuver (T = 0 ... 40, the input table of scripts/electricship/trials.py) through
 fmpy.simulate_fmu at a 0.1 s communication step, once per solver.method (0 = RKM, 1 =
 ROS34PW2), and times every FMI call fmpy makes during the stepping (doStep, get/set of Real,
 Integer and Boolean: the FMU's own work plus fmpy's ctypes marshalling of that call) against
 the run's whole wall time. Prints one Markdown table; writes nothing.
 
-Usage: scripts/bench_fmpy.py [--fmu PATH] [--step 0.1] [--repeats 3]
+Usage: .venv/bin/python -m electricship.bench_fmpy [--fmu PATH] [--step 0.1] [--repeats 3]
 """
 from __future__ import annotations
 
@@ -17,16 +17,15 @@ import sys
 import time
 
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
 
-import trials  # noqa: E402
+from electricship import trials  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from electricship.paths import ROOT  # noqa: E402
 TIMED = ["doStep", "getReal", "getInteger", "getBoolean", "setReal", "setInteger", "setBoolean"]
 OUTPUTS = ["ship.x", "ship.y", "ship.psi", "bus.U_pu", "bus.f", "propulsion[1].I_pu"]
 
@@ -76,7 +75,7 @@ def run_once(fmu: str, method: int, step: float):
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.bench_fmpy", description=__doc__.splitlines()[0])
     ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")),
                     help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
     ap.add_argument("--step", type=float, default=0.1, help="communication step (s)")

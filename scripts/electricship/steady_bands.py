@@ -8,25 +8,23 @@ initialisation).
   example  the example vessel's trial start: both drives at the approach telegraph (alpha 1.0,
            the trials' default), two sets on the bus, vessel.u_start = v0 (under way)
 
-Usage: scripts/steady_bands.py [--fmu PATH] [--seconds 60] [--old] [kvlcc2|example|runup ...]
+Usage: .venv/bin/python -m electricship.steady_bands [--fmu PATH] [--seconds 60] [--old] [kvlcc2|example|runup ...]
   --old sets init.steady = false (the start before the steady-state initialisation) where the
   FMU declares it.
 """
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
 
 import numpy as np  # noqa: E402
 
-import trials  # noqa: E402
+from electricship import trials  # noqa: E402
 
 CASES = {
     "kvlcc2": ({"vessel.preset": 1},
@@ -61,7 +59,7 @@ def bands(case: str, fmu: str = trials.FMU, seconds: float = 60.0, old: bool = F
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()),
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.steady_bands", description=" ".join(__doc__.split("\n\n")[0].split()),
                                  formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("--fmu", default=trials.FMU, help="the FMU to run")
     ap.add_argument("--seconds", type=float, default=60.0, help="length of each run with the inputs held (s)")

@@ -10,7 +10,7 @@ advance and transfer in ship lengths L for K_TR = 0.15 and 0.20; an indicator th
 reads "not reached", with a note of how far the heading turned by the end. With --plot PATH it draws both
 tracks (x north, y east, metres, equal axes) into a PNG; it writes nothing else.
 
-Usage: scripts/compare-hulls.py [--ktr 0.15 0.20] [--plot out/hulls.png] [--fmu PATH]
+Usage: scripts/electricship/compare_hulls.py [--ktr 0.15 0.20] [--plot out/hulls.png] [--fmu PATH]
 """
 from __future__ import annotations
 
@@ -19,16 +19,15 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
 
-import maneuver  # noqa: E402
+from electricship import maneuver  # noqa: E402
 import numpy as np  # noqa: E402
-import trials  # noqa: E402
+from electricship import trials  # noqa: E402
 
 HULLS = {"paper": {}, "mmg": {"hull.model": 1}}
 
@@ -92,7 +91,7 @@ def plot(rows, path: str) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.compare_hulls", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ktr", type=float, nargs="+", default=[0.15, 0.20], help="the K_TR values to run (default 0.15 0.20)")
     ap.add_argument("--plot", default=None, help="draw the tracks into this PNG")
     ap.add_argument("--fmu", default=trials.FMU, help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")

@@ -1,6 +1,6 @@
 """Maneuvers as input tables, and the maneuvering indicators measured from a track.
 
-Plain numpy; used by scripts/maneuver.py, scripts/calibrate.py and the pytest suite, so that every
+Plain numpy; used by scripts/electricship/maneuver.py, scripts/electricship/calibrate.py and the pytest suite, so that every
 run of the paper's maneuver (docs/model.md §16a) is the same static input table and every indicator is
 computed by the same code.
 
@@ -15,8 +15,7 @@ from dataclasses import dataclass
 
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
@@ -24,7 +23,7 @@ if __name__ == "__main__":
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
+REPO = os.path.dirname(os.path.dirname(HERE))
 FMU = os.path.join(REPO, "target", "fmu", "ElectricShip.fmu")
 
 # The paper's maneuver (docs/model.md §16a), in relative time.
@@ -220,7 +219,7 @@ def simulate(fmu: str, table: np.ndarray, start_values: dict, output: list[str],
     )
 
 
-PAPER_TABLE_CSV = os.path.join(HERE, "paper-maneuver.csv")
+PAPER_TABLE_CSV = os.path.join(REPO, "scripts", "paper-maneuver.csv")
 # The example vessel's particulars that fix the table's times (ship.L, ship.v0, bowThruster.pd_max
 # start values; tests/python/test_propulsion_complex.py checks them against the FMU).
 EXAMPLE_L, EXAMPLE_V0, EXAMPLE_PD_MAX = 65.1, 13.0 * (1852.0 / 3600.0), 1.0  # as src/units.rs computes it
@@ -229,7 +228,7 @@ def main(argv=None) -> int:
     import argparse
     import sys
 
-    ap = argparse.ArgumentParser(
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.trials", 
         description="The ready-made input table of the paper's maneuver for the example vessel (CSV, any "
                     "master): printed to stdout, or written with --write.",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)

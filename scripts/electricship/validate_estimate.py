@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """hull.estimate validated across published hulls (docs/mmg.md section 5a).
 
-For each hull of scripts/published_hulls.py (KVLCC2, KCS, Seiun Maru, S-175) the FMU runs with the MMG
+For each hull of scripts/electricship/published_hulls.py (KVLCC2, KCS, Seiun Maru, S-175) the FMU runs with the MMG
 hull (hull.model = 1, from vessel.preset = 1) twice: once with the published hull coefficients
 ("published") and once with only the particulars set and hull.estimate = true ("estimate"); the
 ship's own rudder, screw and drive in both (the drive sized as the KVLCC2 preset's: rated at 1.5 x
@@ -30,18 +30,15 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
 
-import published_hulls  # noqa: E402
+from electricship import published_hulls  # noqa: E402
 
 RHO = 1025.0  # the FMU's sea water (kg/m3)
 STEP_S = 2.0  # communication step (s): the indicators are tracked inside the FMU at every step
@@ -205,7 +202,7 @@ def particulars(h: dict) -> dict:
 def validate(fmu: str, keys, zigzag: bool = True, keep: str | None = None, family: str = DEFAULT_FAMILY) -> dict:
     """The measured comparison for the hulls `keys` (see the module doc)."""
     import fmpy
-    import fmu_instance
+    from electricship import fmu_instance
 
     md = fmpy.read_model_description(fmu, validate=False)
     defaults = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
@@ -256,7 +253,7 @@ def table(out: dict) -> list[str]:
 
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
-    import fmu_instance
+    from electricship import fmu_instance
 
     out = validate(args.fmu or fmu_instance.default_fmu(), args.hull, zigzag=not args.no_zigzag, keep=args.keep,
                    family=args.family)

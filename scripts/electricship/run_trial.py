@@ -38,7 +38,7 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
+REPO = os.path.dirname(os.path.dirname(HERE))
 JSON_KEYS = ("advance_L", "transfer_L", "tactical_diameter_L", "turning_diameter_L", "overshoot1_deg",
              "overshoot2_deg", "head_reach_L", "lateral_deviation_L", "stop_time_s")
 MANEUVERS = ("paper", "turning", "zigzag", "crash-stop", "thruster-turn", "sway")
@@ -157,8 +157,8 @@ def run(args):
     """Builds the trial, runs it; returns (trial, result, md, length, v0)."""
     import fmpy
     import numpy as np  # noqa: F401
-    import scenarios
-    import standard_trials as st
+    from electricship import scenarios
+    from electricship import standard_trials as st
 
     md = fmpy.read_model_description(args.fmu)
     names = {v.name for v in md.modelVariables}
@@ -172,7 +172,7 @@ def run(args):
     length, v0, pd_max, by_rudder = particulars(args.fmu, vessel)
     approach, duration = vessel_defaults(args)
     if args.maneuver == "paper" and duration is None:
-        import trials
+        from electricship import trials
 
         duration = (PAPER_STOP_T - trials.T_THRUSTER) * length / v0
     trial = st.build(args.maneuver, length=length, v0=v0, pd_max=pd_max, angle_deg=args.angle, side=args.side,
@@ -210,8 +210,8 @@ def run_name(args) -> str:
 def write_files(trial, res, md, length, fmu_ind, args) -> list[str]:
     """The run's CSV and (without --no-plots) PNG files; returns [(path relative to the working
     directory, whether it replaced a file of the same name)]."""
-    import trial_plots
-    import trials
+    from electricship import trial_plots
+    from electricship import trials
 
     os.makedirs(args.out, exist_ok=True)
     stem = os.path.join(args.out, run_name(args))
@@ -224,10 +224,10 @@ def write_files(trial, res, md, length, fmu_ind, args) -> list[str]:
 
 
 def track_json(trial, res, length: float) -> dict:
-    """The same indicators from the sampled track (scripts/standard_trials.py)."""
+    """The same indicators from the sampled track (scripts/electricship/standard_trials.py)."""
     import numpy as np
-    import standard_trials as st
-    import trials
+    from electricship import standard_trials as st
+    from electricship import trials
 
     tr = st.track_indicators(res, trial.t_start, length)
     d = lambda v: None if v is None else v / length  # noqa: E731
@@ -256,8 +256,8 @@ def fmt(v, unit):
 
 
 def report(trial, res, md, length, v0, fmu_ind, trk_ind, args) -> list[str]:
-    import scenarios
-    import standard_trials as st
+    from electricship import scenarios
+    from electricship import standard_trials as st
 
     last = res[-1]
     lines = [f"{trial.title}: L = {length:.1f} m, v0 = {v0:.2f} m/s, start at t = {trial.t_start:.1f} s, "
@@ -287,7 +287,7 @@ def report(trial, res, md, length, v0, fmu_ind, trk_ind, args) -> list[str]:
     angle = trial.info.get("angle_deg")
     lines += st.imo_lines(fmu_ind, trial.name, angle, length, v0)
     if args.vessel == "kvlcc2":
-        import kvlcc2_published
+        from electricship import kvlcc2_published
 
         lines += kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)
     lines += scenarios.electrical_report(res, md, trial.starts, trial.title)
@@ -328,14 +328,12 @@ def indicators(argv: list[str]) -> tuple[dict, object, object]:
     and returns (the FMU's indicators as --json prints them, the trial, the sampled result):
     the one way the tests and other scripts run a trial."""
     args = parser().parse_args(argv)
-    sys.path.insert(0, HERE)
     trial, res, _md, length, _v0 = run(args)
     return applicable(trial, fmu_indicators(res[-1], length)), trial, res
 
 
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
-    sys.path.insert(0, HERE)
     if not os.path.isfile(args.fmu):
         raise SystemExit(f"scripts/run-trial: {args.fmu} does not exist (scripts/build-fmu builds it)")
     trial, res, md, length, v0 = run(args)
@@ -355,12 +353,12 @@ def main(argv=None) -> int:
 def json_object(trial, fmu_ind, length, v0, args, files) -> dict:
     """--json's object: the indicators (JSON_KEYS), "imo" (criteria and verdicts), "published"
     (kvlcc2: the report's comparison lines; [] where none is tabulated) and "files"."""
-    import standard_trials as st
+    from electricship import standard_trials as st
 
     out = applicable(trial, fmu_ind)
     out["imo"] = st.imo_verdicts(fmu_ind, trial.name, trial.info.get("angle_deg"), length, v0)
     if args.vessel == "kvlcc2":
-        import kvlcc2_published
+        from electricship import kvlcc2_published
 
         out["published"] = [ln.strip() for ln in kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)]
     out["files"] = [p for p, _ in files]
@@ -368,8 +366,7 @@ def json_object(trial, fmu_ind, length, v0, args, files) -> dict:
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import venv_python
+    from electricship import venv_python
 
     venv_python.ensure()
     sys.exit(main())

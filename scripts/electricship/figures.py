@@ -10,20 +10,20 @@ model of transient modes of electric ships' propulsion complexes with thrusters"
   permissible limits (protection settings, class limits, the supply's tolerance band) drawn, and the
   thruster start (T 14 ... 18) in an inset.
 
-Used by scripts/maneuver.py; plain matplotlib (Agg).
+Used by scripts/electricship/maneuver.py; plain matplotlib (Agg).
 """
 from __future__ import annotations
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 
 import numpy as np
 
-import trials
+from electricship import trials
 
-# Outputs the figures read (scripts/maneuver.py adds them to its runs).
+# Outputs the figures read (scripts/electricship/maneuver.py adds them to its runs).
 OUTPUTS = [
     "ship.x", "ship.y", "ship.psi", "ship.u", "ship.v", "ship.r", "ship.T",
     "genset[1].M_D_pu", "genset[1].M_G_pu", "genset[1].I_pu", "bus.U_pu", "bus.f",

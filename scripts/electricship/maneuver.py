@@ -21,12 +21,12 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
+REPO = os.path.dirname(os.path.dirname(HERE))
 
 
 def parser() -> argparse.ArgumentParser:
     """The command line (stdlib only, so that --help answers before anything is installed)."""
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+    ap = argparse.ArgumentParser(prog="scripts/run-maneuver", description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("--ktr", type=float, nargs="+", default=[0.05, 0.10, 0.15, 0.20, 0.25],
                     help="thruster power ratios K_TR to run")
@@ -48,10 +48,9 @@ if __name__ == "__main__" and {"-h", "--help"} & set(sys.argv[1:]):
 
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, HERE)
-import figures  # noqa: E402
-import scenarios  # noqa: E402
-import trials  # noqa: E402
+from electricship import figures  # noqa: E402
+from electricship import scenarios  # noqa: E402
+from electricship import trials  # noqa: E402
 
 OUTPUTS = [
     "ship.x", "ship.y", "ship.psi", "ship.u", "ship.v", "ship.r", "ship.speed", "ship.drift", "ship.T",
@@ -63,7 +62,7 @@ OUTPUTS = [
     "bowThruster.side_force", "bowThruster.yaw_moment",
     "maneuver.advance", "maneuver.transfer", "maneuver.tactical_diameter", "maneuver.turning_diameter",
 ]
-# the electrical report's outputs (scripts/scenarios.py) and the figures' (scripts/figures.py)
+# the electrical report's outputs (scripts/electricship/scenarios.py) and the figures' (scripts/electricship/figures.py)
 OUTPUTS += [n for n in scenarios.ELECTRICAL + figures.OUTPUTS if n not in OUTPUTS]
 
 

@@ -2,7 +2,7 @@
 """Calibrates the one free coefficient of the hull, C_66 (quadratic cross-flow yaw damping,
 docs/model.md §13), against the paper's one published point: D_C = 4.0 L at K_TR = 0.15 (Fig. 6).
 
-Runs the paper's maneuver (scripts/trials.py, the same input table and the same D_C definition
+Runs the paper's maneuver (scripts/electricship/trials.py, the same input table and the same D_C definition
 as the main job and the tests) through the built FMU with fmpy, and solves D_C(C_66) = 4.0 L by
 a secant iteration on log C_66 started from a bracket. K_TR = 0.20 is NOT used: it stays a
 prediction. Prints every iterate and the result; the result is the default of `hull.C66`
@@ -12,24 +12,22 @@ cross-flow estimate in docs/parameters.md.
 With `--coef hull.C65 --set hull.C66=0.839385` the same search solves for another coefficient
 with the others held (here: the linear yaw damping needed if C_66 kept its a-priori value).
 
-Usage: .venv/bin/python scripts/calibrate.py [--fmu PATH] [--target 4.0] [--ktr 0.15]
+Usage: .venv/bin/python -m electricship.calibrate [--fmu PATH] [--target 4.0] [--ktr 0.15]
        [--coef NAME] [--set NAME=VALUE ...]
 """
 from __future__ import annotations
 
 import argparse
 import math
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
 
-import maneuver  # noqa: E402
-import trials  # noqa: E402
+from electricship import maneuver  # noqa: E402
+from electricship import trials  # noqa: E402
 
 
 def d_c(fmu: str, k_tr: float, value: float, coef: str = "hull.C66", held: dict | None = None) -> float:
@@ -43,7 +41,7 @@ class Formatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionH
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.calibrate", description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
                                  formatter_class=Formatter)
     ap.add_argument("--fmu", default=trials.FMU, help="the FMU to run")
     ap.add_argument("--target", type=float, default=4.0, help="D_C in ship lengths")

@@ -10,11 +10,11 @@ import math
 import os
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 
-from fmu_instance import ShipFmu
+from electricship.fmu_instance import ShipFmu
 
 T_THRUSTER, T_END = 15.0, 40.0  # the paper's maneuver, relative time T = t v0 / L
 RESULTS = {  # column: FMU output (tracked inside the FMU at every step and event)

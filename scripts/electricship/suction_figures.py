@@ -10,7 +10,7 @@ uses) at full pitch, rated speed, straight course, with the FMU's default moment
 paper's jet speed (10) is drawn dashed for comparison, and the paper's direct fit (20) of the
 moment dotted. Writes out/fig3_suction.png and out/fig4_suction_point.png (or --out DIR).
 
-Usage: .venv/bin/python scripts/suction_figures.py [--out DIR] [--m-rec M]
+Usage: .venv/bin/python -m electricship.suction_figures [--out DIR] [--m-rec M]
 """
 from __future__ import annotations
 
@@ -20,8 +20,7 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
@@ -30,7 +29,7 @@ if __name__ == "__main__":
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(HERE)
+REPO = os.path.dirname(os.path.dirname(HERE))
 X_H = 0.45  # the example bow thruster's position, fraction of L forward of G
 
 
@@ -113,7 +112,7 @@ def fig4(mom: np.ndarray, m_rec: float, path: str) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.suction_figures", description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(REPO, "out"), help="output directory (default out/)")
     ap.add_argument("--m-rec", type=float, default=1.5, help="speed ratio at which the suction vanishes")
     args = ap.parse_args(argv)

@@ -1,6 +1,6 @@
 """One ElectricShip instance driven directly through fmpy's FMU2Slave, by variable name.
 
-Used by the master loops of scripts/andes_grid.py (ANDES as the external grid) and
+Used by the master loops of scripts/electricship/andes_grid.py (ANDES as the external grid) and
 scripts/sweep (the parameter atlas on Dask): both need an instance that stays alive across
 runs (fmi2Reset between them) and exchanges signals at every communication step.
 """
@@ -11,7 +11,7 @@ import shutil
 import tempfile
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 
@@ -88,5 +88,6 @@ class ShipFmu:
 
 
 def default_fmu() -> str:
-    here = os.path.dirname(os.path.abspath(__file__))
-    return os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(os.path.dirname(here), "target", "fmu", "ElectricShip.fmu"))
+    from electricship.paths import ROOT
+
+    return os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu"))

@@ -8,7 +8,7 @@ Sweeps: simulated time 50 ... 389 s (1 instance, rtol 1e-6); solver.rtol 1e-4 ..
 1 instance); 1 ... 8 instances (100 s, rtol 1e-6). Prints a Markdown table; writes the plot to
 --out (default out/, untracked) only.
 
-Usage: scripts/bench_libcosim.py [--fmu PATH] [--out DIR] [--repeats 3] [--no-plot]
+Usage: .venv/bin/python -m electricship.bench_libcosim [--fmu PATH] [--out DIR] [--repeats 3] [--no-plot]
 """
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ import os
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from electricship.paths import ROOT  # noqa: E402
 NS = 1_000_000_000
 STEP = 0.1
 
@@ -46,7 +46,7 @@ def run(fmu: str, t_end: float, rtol: float, instances: int, method: int) -> flo
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.bench_libcosim", description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(ROOT, "target", "fmu", "ElectricShip.fmu")),
                     help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
@@ -109,8 +109,7 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import venv_python
+    from electricship import venv_python
 
     venv_python.ensure()
     sys.exit(main())

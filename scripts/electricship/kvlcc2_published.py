@@ -19,7 +19,7 @@ KVLCC2 at Fn = 0.142 (15.5 kn full scale; the L7 model, L = 7.0 m, 1.179 m/s), 3
   _zz_20_, _zz_-20_ (full-scale time histories, SIMMAN sign convention: rudder + to port), read
   first-hand as redistributed in the public repository
   martinlarsalbert/System-identification-of-Vessel-Manoeuvring-Models (data/01_raw/kvlcc2/); the
-  figures are measured from them by scripts/simman_indicators.py (IMO definitions: turning from
+  figures are measured from them by scripts/electricship/simman_indicators.py (IMO definitions: turning from
   the rudder execute; overshoots from heading 0, the course the tests' check angles refer to).
   The quoted table above gives the same zig-zag figures (within its 0.1 deg rounding) but larger
   advances (3.25 / 3.11 L): they are measured from the start of the record, 6.2 s / 3.9 s (0.15 /
@@ -37,13 +37,13 @@ first rudder is to starboard, "port" the other.
 from __future__ import annotations
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 
 
 SOURCE = ("Yasukawa & Yoshimura 2015 MMG simulation (Tables 4-5, quoted); MARIN and HSVA free-running tests, "
-          "SIMMAN 2008 data files measured by scripts/simman_indicators.py; KVLCC2 L7 at Fn 0.142")
+          "SIMMAN 2008 data files measured by scripts/electricship/simman_indicators.py; KVLCC2 L7 at Fn 0.142")
 
 TURNING = {  # 35 deg rudder: (advance_L, tactical_diameter_L)
     "starboard": {"mmg": (3.31, 3.36), "free": (3.10, 3.33)},

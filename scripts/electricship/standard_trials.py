@@ -1,7 +1,7 @@
 """The standard trials as input tables, their indicators measured from a sampled track, and the IMO
 MSC.137(76) criteria (docs/model.md §16a).
 
-Plain numpy; used by scripts/run_trial.py and the pytest suite. Conventions as scripts/trials.py:
+Plain numpy; used by scripts/electricship/run_trial.py and the pytest suite. Conventions as scripts/electricship/trials.py:
 earth frame x north, y east (m); heading psi (rad, unwrapped, + = bow to starboard); t in seconds.
 Every trial under way (turning, zig-zag, crash stop) starts at its approach speed in the steady
 operating point of its telegraph `alpha` (vessel.u_start > 0 with init.steady, docs/model.md §16c:
@@ -17,14 +17,14 @@ import math
 from dataclasses import dataclass, field
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 
 import numpy as np
 
-import scenarios
-import trials
+from electricship import scenarios
+from electricship import trials
 
 # The sway's pod telegraph: trimmed by hand (scripts/run-trial --maneuver sway --alpha A for A = 0.065,
 # 0.07, 0.075, 0.08, 0.083, 0.085 gave heading changes of 12.3, 9.5, 6.4, 2.8, -0.0, -1.9 deg after

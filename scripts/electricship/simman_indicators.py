@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Turning and zig-zag indicators of free-running model tests in the SIMMAN 2008 file format
-(docs/mmg.md §6.1: where the free-running KVLCC2 figures of scripts/kvlcc2_published.py come from).
+(docs/mmg.md §6.1: where the free-running KVLCC2 figures of scripts/electricship/kvlcc2_published.py come from).
 
 Reads the text files the SIMMAN 2008 workshop distributed (not part of this repository: give
 their paths), measures the indicators with the same functions as scripts/run-trial
-(scripts/standard_trials.py) and prints one line per file, or one JSON object with --json.
+(scripts/electricship/standard_trials.py) and prints one line per file, or one JSON object with --json.
 Writes nothing.
 
 Formats, told apart by the first line:
@@ -31,7 +31,7 @@ measured from heading 0, the course the tests' check angles refer to (--from-exe
 heading at the execute instead).
 
 Example:
-  .venv/bin/python scripts/simman_indicators.py MARIN_FREE_KVLCC2_tc_-35_m.dat MARIN_FREE_KVLCC2_zz_10_m.dat
+  .venv/bin/python -m electricship.simman_indicators MARIN_FREE_KVLCC2_tc_-35_m.dat MARIN_FREE_KVLCC2_zz_10_m.dat
 """
 from __future__ import annotations
 
@@ -42,13 +42,13 @@ import os
 import sys
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.help_first(__doc__)
 
 import numpy as np
 
-import standard_trials as st
+from electricship import standard_trials as st
 
 FORMATS = {  # first-line marker: (header lines, ship length in m, rpm per unit of the n column)
     "MARIN": (2, 320.0, 1.0),
@@ -134,7 +134,7 @@ def line(path: str, ind: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="scripts/simman_indicators.py", description=__doc__.split("\n\n")[0],
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.simman_indicators", description=__doc__.split("\n\n")[0],
                                  epilog=__doc__.split("\n\n", 1)[1], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("files", nargs="+", help="SIMMAN 2008 free-running files (MARIN or HSVA format)")
     ap.add_argument("--check", type=float, default=None,

@@ -17,7 +17,7 @@ the source states it, with the conversions named.
 from __future__ import annotations
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 

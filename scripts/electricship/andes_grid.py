@@ -29,7 +29,7 @@ import math
 from dataclasses import dataclass, field
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 

@@ -1,9 +1,9 @@
-"""Figure of the dp-ship runs (scripts/dp_demo.py): track against reference, commanded vs
+"""Figure of the dp-ship runs (scripts/electricship/dp_demo.py): track against reference, commanded vs
 delivered thrust per thruster, bus frequency and voltage, set loading."""
 from __future__ import annotations
 
 if __name__ == "__main__":
-    import venv_python
+    from electricship import venv_python
 
     venv_python.library_module(__doc__)
 

@@ -19,7 +19,7 @@ their runs, and the electrical report.
      the bow-thruster start at t = 60 s is blocked (spare power short), the PMS starts the
      standby set, and the start goes ahead when it connects (start-up delay 30 s).
 
-Usage: scripts/scenarios.py [--fmu PATH] [--csv DIR] [--summary] [NAME ...]
+Usage: .venv/bin/python -m electricship.scenarios [--fmu PATH] [--csv DIR] [--summary] [NAME ...]
   (prints the electrical report of every scenario, or of the named ones: a1 a2 b2 b1 c-pms c-nopms d;
   --csv also writes the input tables as CSV files; --summary prints the headline numbers instead)
 """
@@ -29,16 +29,14 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import venv_python  # noqa: E402
+from electricship import venv_python  # noqa: E402
 
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import trials  # noqa: E402
+from electricship import trials  # noqa: E402
 
 FMU = trials.FMU
 
@@ -426,7 +424,7 @@ def at_time(res, t):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.scenarios", description=__doc__.splitlines()[0],
                                  formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("--fmu", default=FMU, help="the FMU to run")
     ap.add_argument("--csv", default=None, help="write the input tables as CSV files into this directory")
