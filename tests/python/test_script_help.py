@@ -180,3 +180,22 @@ def test_the_package_imports_by_its_name_from_an_installed_venv(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
                           timeout=60)
     assert proc.returncode == 0 and proc.stdout.strip() == "electricship", proc.stderr[-2000:]
+
+
+def test_every_command_answers_help_before_setup(tmp_path):
+    """A checkout before scripts/setup (scripts/ copied where there is no .venv, PYTHONPATH unset,
+    no .venv on PATH): every command's --help still answers at once with its usage line, from
+    python3 and the entry point's own checkout."""
+    import shutil
+
+    if shutil.which("python3") is None:
+        pytest.skip("no python3 on PATH")
+    shutil.copytree(ROOT / "scripts", tmp_path / "scripts", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+    path = os.pathsep.join(d for d in os.environ.get("PATH", "").split(os.pathsep) if ".venv" not in d)
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")} | {"PATH": path}
+    for script in SCRIPTS:
+        proc = subprocess.run([str(tmp_path / "scripts" / script.name), "--help"], cwd=tmp_path, env=env,
+                              capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 0, (script.name, proc.stderr[-2000:])
+        assert proc.stdout.strip().splitlines()[0].startswith("usage: "), (script.name, proc.stdout[:300])
+    assert not (tmp_path / ".venv").exists()
