@@ -86,7 +86,7 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
     def opened(dask_worker):
         from electricship import sweep_runs  # the package scripts/sweep uploaded to the worker
 
-        return dask_worker.local_directory, sorted(sweep_runs._INSTANCES)
+        return dask_worker.local_directory, sorted(sweep_runs._INSTANCES), sweep_runs.__file__
 
     with sweep.dask_client(0, address, str(copy)) as (client, shipped):
         copy.unlink()
@@ -99,7 +99,10 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
     # every worker that ran a point opened the FMU inside its own local directory, under the
     # name with the FMU's hash; the cluster's working directory never held an FMU of its own
     assert len(paths) == 2
-    used = [(local, p) for local, ps in paths.values() for p in ps]
+    used = [(local, p) for local, ps, _ in paths.values() for p in ps]
+    # the workers run the package scripts/sweep zipped and uploaded, not the client's checkout
+    for local, _, module in paths.values():
+        assert Path(module).is_relative_to(local) and "electricship.zip" in module, (local, module)
     assert used and sum(r["instance_runs"] == 1 for r in rows) == len(used), (paths, rows)
     for local, p in used:
         assert os.path.dirname(p) == local and os.path.basename(p) == shipped, (local, p)
