@@ -290,3 +290,13 @@ def refused_and_recovered(sim, log, name: str, value: float, message: str) -> No
 
 def finite(x) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def package_env() -> dict:
+    """The environment for a subprocess `python -m electricship.<module>`: this checkout's
+    scripts/ first on PYTHONPATH, so that it runs the package beside the tests (as pytest.ini's
+    pythonpath does in this process) even where .venv's editable install points at another
+    checkout sharing the .venv."""
+    scripts = str(ROOT / "scripts")
+    rest = os.environ.get("PYTHONPATH")
+    return {**os.environ, "PYTHONPATH": scripts + (os.pathsep + rest if rest else "")}

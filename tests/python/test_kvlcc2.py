@@ -29,7 +29,7 @@ import sys
 import numpy as np
 import pytest
 
-
+from conftest import package_env
 from electricship import kvlcc2_published as pub  # noqa: E402
 import mmg_reference as ref  # noqa: E402
 from electricship import run_trial  # noqa: E402
@@ -150,7 +150,7 @@ def test_run_trial_prints_the_kvlcc2_indicators_as_json(fmu_path, tmp_path):
     comparison, and names the CSV it wrote."""
     out = subprocess.run([sys.executable, "-m", "electricship.run_trial", "--vessel", "kvlcc2", "--maneuver", "zigzag", "--angle", "10",
                           "--json", "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)],
-                         capture_output=True, text=True, check=True, cwd=str(tmp_path)).stdout
+                         capture_output=True, text=True, check=True, cwd=str(tmp_path), env=package_env()).stdout
     r = json.loads(out)
     assert list(r) == list(run_trial.JSON_KEYS) + ["imo", "published", "files"]
     assert math.isfinite(r["overshoot2_deg"]) and r["advance_L"] is None
@@ -162,8 +162,8 @@ def test_run_trial_prints_the_kvlcc2_indicators_as_json(fmu_path, tmp_path):
     assert any(ln.startswith("overshoot2_deg") and "MMG" in ln for ln in r["published"]), r["published"]
     assert r["files"] == ["trial_kvlcc2_zigzag_10_starboard.csv"]
     assert (tmp_path / "trial_kvlcc2_zigzag_10_starboard.csv").is_file()
-    bad = subprocess.run([sys.executable, script, "--vessel", "kvlcc2", "--maneuver", "crash-stop", "--json",
-                          "--fmu", str(fmu_path)], capture_output=True, text=True)
+    bad = subprocess.run([sys.executable, "-m", "electricship.run_trial", "--vessel", "kvlcc2", "--maneuver", "crash-stop",
+                          "--json", "--fmu", str(fmu_path)], capture_output=True, text=True, env=package_env())
     assert bad.returncode != 0 and "turning and zigzag only" in bad.stderr
 
 

@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import package_env
+
 ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "scripts" / "electricship"
 # the commands: every file of scripts/ but the requirements, the table, the package's metadata
@@ -33,7 +35,7 @@ CUT_OFF = re.compile(r"(,|;|\b(the|a|an|and|or|of|to|in|with|by|for|from|at|on|a
 
 
 def run_help(cmd: tuple[str, ...]) -> subprocess.CompletedProcess:
-    return subprocess.run([*cmd, "--help"], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    return subprocess.run([*cmd, "--help"], cwd=ROOT, env=package_env(), capture_output=True, text=True, timeout=60)
 
 
 def help_of(cmd: tuple[str, ...]) -> str:

@@ -13,6 +13,8 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import package_env
+
 
 from electricship import simman_indicators as si  # noqa: E402
 
@@ -85,6 +87,6 @@ def test_hsva_files_are_model_scale_and_other_files_are_refused(tmp_path):
     other.write_text("time x y\n0 0 0\n")
     with pytest.raises(si.FormatError):
         si.load(str(other))
-    run = subprocess.run([sys.executable, "-m", "electricship.simman_indicators", str(other)],
+    run = subprocess.run([sys.executable, "-m", "electricship.simman_indicators", str(other)], env=package_env(),
                          capture_output=True, text=True)
     assert run.returncode == 2 and "neither a MARIN nor an HSVA" in run.stderr
