@@ -67,7 +67,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 pub const FORCE_BASE_N: f64 = 290.0e3;
 
 /// C_66 calibrated (docs/model.md §13, §16a): the one free coefficient of the model, set by
-/// `scripts/calibrate.py` so that the paper's maneuver at K_TR = 0.15 gives the published
+/// `electricship.calibrate` so that the paper's maneuver at K_TR = 0.15 gives the published
 /// circulation diameter D_C = 4.0 L (Fig. 6). The a-priori cross-flow estimate of
 /// [`estimate`] is 0.8394; the calibration moved it by a factor 4.24 (7.24 before the
 /// thruster suction took the momentum jet speed, docs/model.md §11.4). K_TR = 0.20 is not used

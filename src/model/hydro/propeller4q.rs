@@ -19,7 +19,7 @@
 //! are unverified (docs/model.md §10.1). In the first quadrant the set agrees with the
 //! Wageningen polynomials of Oosterveld & van Oossanen (1975) for B4-70 at P/D = 1.0 within
 //! 0.0141 in K_T and 0.00094 in K_Q over J = 0 … 0.9, and that screw is their best fit
-//! (scripts/propeller4q_check.py): K_T(0) = 0.4451, K_Q(0) = 0.0666 (the K_T0, K_Q0 the source
+//! (electricship.propeller4q_check): K_T(0) = 0.4451, K_Q(0) = 0.0666 (the K_T0, K_Q0 the source
 //! states), K_T = 0 between J = 1.0 and 1.1 (`tests::first_quadrant_values`).
 //!
 //! In per unit of the nominal point (ω̄ = v̄_A = 1 at the advance ratio J_0): with

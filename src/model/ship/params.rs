@@ -180,7 +180,7 @@ impl Default for Params {
             thr_motor,
             soft_starter: motor::SoftStarterParams::default(),
             thruster: [thruster::Params::bow(), thruster::Params::stern()],
-            // C_66 calibrated against D_C(K_TR = 0.15) = 4.0 L (scripts/calibrate.py)
+            // C_66 calibrated against D_C(K_TR = 0.15) = 4.0 L (electricship.calibrate)
             hull: hull::Params { c66: hull::C66_CALIBRATED, ..hull::Params::default() },
             grid: GridParams::default(),
             maneuver: maneuver::Params::default(),

@@ -19,13 +19,15 @@ checked: no independent transcription of the four-quadrant tables was at hand (d
 """
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import os
 import re
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from electricship.paths import ROOT
+
 SOURCE = os.path.join(ROOT, "src", "model", "hydro", "propeller4q.rs")
 K07 = 0.7 * math.pi
 J_FIT = [0.05 * i for i in range(19)]          # 0 ... 0.9
@@ -113,12 +115,22 @@ def check() -> dict:
             "best_fit": {"P_D": best[1], "AE_A0": best[2], "rms": best[0]}}
 
 
+def doc_body() -> str:
+    """The docstring without its Usage paragraph: argparse writes the usage line."""
+    return __doc__.split("\n\n", 1)[1].strip()
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog=".venv/bin/python -m electricship.propeller4q_check", description=doc_body(),
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--json", action="store_true", help="print the figures as one JSON object")
+    return ap
+
+
 def main(argv: list[str]) -> int:
-    if {"-h", "--help"} & set(argv):
-        print(__doc__.strip())
-        return 0
+    args = parser().parse_args(argv)
     r = check()
-    if "--json" in argv:
+    if args.json:
         print(json.dumps(r))
         return 0
     print("Four-quadrant Fourier set (propeller4q.rs), first quadrant, against the Wageningen B-series")
