@@ -19,7 +19,6 @@ import pytest
 from conftest import ROOT
 
 SCRIPTS = ROOT / "scripts"
-sys.path.insert(0, str(SCRIPTS))
 
 
 def bits(rows: list[dict]) -> list[tuple]:
@@ -72,15 +71,10 @@ def cluster(tmp_path):
 
 
 def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(cluster, fmu_path, tmp_path):
-    import importlib.machinery
-    import importlib.util
-
     import pandas as pd
 
     address, home = cluster
-    loader = importlib.machinery.SourceFileLoader("sweep", str(SCRIPTS / "sweep"))
-    sweep = importlib.util.module_from_spec(importlib.util.spec_from_loader("sweep", loader))
-    loader.exec_module(sweep)
+    from electricship import sweep
     points = sweep.grid_points({"plant.K_TR": [0.1, 0.2], "alpha": [0.3, 0.5]})
 
     # the submitting side's FMU: a copy that is gone before the first run is submitted
@@ -90,9 +84,9 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
     shutil.copyfile(fmu_path, copy)
 
     def opened(dask_worker):
-        import sweep_runs  # uploaded to the worker by scripts/sweep
+        from electricship import sweep_runs  # the package scripts/sweep uploaded to the worker
 
-        return dask_worker.local_directory, sorted(sweep_runs._INSTANCES)
+        return dask_worker.local_directory, sorted(sweep_runs._INSTANCES), sweep_runs.__file__
 
     with sweep.dask_client(0, address, str(copy)) as (client, shipped):
         copy.unlink()
@@ -105,7 +99,10 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
     # every worker that ran a point opened the FMU inside its own local directory, under the
     # name with the FMU's hash; the cluster's working directory never held an FMU of its own
     assert len(paths) == 2
-    used = [(local, p) for local, ps in paths.values() for p in ps]
+    used = [(local, p) for local, ps, _ in paths.values() for p in ps]
+    # the workers run the package scripts/sweep zipped and uploaded, not the client's checkout
+    for local, _, module in paths.values():
+        assert Path(module).is_relative_to(local) and "electricship.zip" in module, (local, module)
     assert used and sum(r["instance_runs"] == 1 for r in rows) == len(used), (paths, rows)
     for local, p in used:
         assert os.path.dirname(p) == local and os.path.basename(p) == shipped, (local, p)
@@ -115,7 +112,7 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
 
     # the command line against the same cluster: the same rows
     out = tmp_path / "out"
-    proc = subprocess.run([sys.executable, str(SCRIPTS / "sweep"), "--scheduler", address, "--fmu", str(fmu_path),
+    proc = subprocess.run([str(SCRIPTS / "sweep"), "--scheduler", address, "--fmu", str(fmu_path),
                            "--param", "plant.K_TR=0.1,0.2", "--param", "alpha=0.3,0.5", "--out", str(out)],
                           capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -129,14 +126,9 @@ def test_sweep_on_separate_processes_ships_the_fmu_and_equals_the_local_runs(clu
 def test_sweep_refuses_a_worker_of_several_threads_with_the_reason(fmu_path):
     """One FMU instance per worker process serves one run at a time: a worker of two threads
     would run two points on it at once, so the run is refused, saying how to start the worker."""
-    import importlib.machinery
-    import importlib.util
-
     from dask.distributed import LocalCluster
 
-    loader = importlib.machinery.SourceFileLoader("sweep", str(SCRIPTS / "sweep"))
-    sweep = importlib.util.module_from_spec(importlib.util.spec_from_loader("sweep", loader))
-    loader.exec_module(sweep)
+    from electricship import sweep
     with LocalCluster(n_workers=1, threads_per_worker=2, processes=True, dashboard_address=None,
                       silence_logs=50) as cluster:
         with pytest.raises(RuntimeError, match=r"runs 2 threads.*--nthreads 1"):
