@@ -7,7 +7,8 @@
 //!      circle;
 //!   2. the files of `src/model/` and of `src/solver/` form no circle (a file's companion
 //!      folder, `genset/…` beside `genset.rs`, counts as that file);
-//!   3. nothing in `src/model/` or `src/solver/` imports from `src/fmi/`.
+//!   3. nothing in `src/model/` or `src/solver/` imports from `src/fmi/` (nor from `src/fmi3/`,
+//!      and nothing in `src/fmi/` from `src/fmi3/`).
 //!
 //! A parent's arrow to its own descendants (a `mod.rs` re-exporting its files) is containment,
 //! not an import, and is not counted.
@@ -479,4 +480,8 @@ fn model_and_solver_do_not_import_the_fmi_layer() {
     let (_, e) = house();
     let up: Vec<String> = e.iter().filter(|(a, b)| matches!(a.first().map(String::as_str), Some("model" | "solver")) && b.first().map(String::as_str) == Some("fmi")).map(|(a, b)| format!("{} -> {}", a.join("::"), b.join("::"))).collect();
     assert!(up.is_empty(), "imports up into src/fmi/: {up:?}");
+    // the FMI 3.0 layer sits on the FMI 2.0 one: nothing below it reads it
+    let up3: Vec<String> = e.iter().filter(|(a, b)| matches!(a.first().map(String::as_str), Some("model" | "solver" | "fmi")) && b.first().map(String::as_str) == Some("fmi3")).map(|(a, b)| format!("{} -> {}", a.join("::"), b.join("::"))).collect();
+    assert!(up3.is_empty(), "imports up into src/fmi3/: {up3:?}");
+    assert!(e.iter().any(|(a, b)| a.first().map(String::as_str) == Some("fmi3") && b.first().map(String::as_str) == Some("fmi")), "fmi3 reads fmi (the checker sees src/fmi3/)");
 }
