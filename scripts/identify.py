@@ -353,9 +353,20 @@ def fmt_report(out: dict) -> str:
     return "\n".join(lines)
 
 
+def stdout_to_stderr():
+    """--json: stdout carries the JSON object only. The FMU's log messages (fmpy prints them on
+    stdout, also in the worker processes) go to stderr; returns the original stdout."""
+    sys.stdout.flush()
+    real = os.fdopen(os.dup(1), "w")
+    os.dup2(2, 1)
+    return real
+
+
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
     import fmpy
+
+    out_file = stdout_to_stderr() if args.json else sys.stdout
 
     try:
         md_vars = {v.name: v for v in fmpy.read_model_description(args.fmu, validate=False).modelVariables}
@@ -365,13 +376,14 @@ def main(argv=None) -> int:
     try:
         if args.make_synthetic:
             out = make_synthetic(args, md_vars)
-            print(json.dumps(out, indent=1) if args.json else "\n".join(f"wrote {p}" for p in out["files"]))
+            print(json.dumps(out, indent=1) if args.json else "\n".join(f"wrote {p}" for p in out["files"]), file=out_file)
             return 0
         out = identify(args, md_vars)
     except (UsageError, trial_csv.TrialFormatError, im.SimulationError, KeyError) as exc:
         print(f"scripts/identify: {exc}", file=sys.stderr)
         return 2
-    print(json.dumps(out, indent=1) if args.json else fmt_report(out))
+    print(json.dumps(out, indent=1) if args.json else fmt_report(out), file=out_file)
+    out_file.flush()
     return 0
 
 
