@@ -17,7 +17,8 @@ coefficients) above both. Prints the fitted coefficients with 95 % confidence in
 the Jacobian at the optimum and the residual variance), their correlation matrix, the RMS
 residuals per maneuver and channel, and for every --validate FILE (maneuvers not used in the
 fit) its turning indicators (advance, transfer, tactical diameter) or zig-zag overshoots,
-measured against predicted with the start and the fitted coefficients. --json prints one JSON
+measured against predicted with the start and the fitted coefficients (a turn replays the
+record's command; a zig-zag is run by the model, its own heading reversing the command). --json prints one JSON
 object instead. Writes nothing (except DIR with --make-synthetic).
 
 --make-synthetic DIR writes the synthetic sea trial of docs/mmg.md section 8 made by the FMU
@@ -56,7 +57,7 @@ REPO = os.path.dirname(HERE)
 # The dominant linear and nonlinear sway/yaw derivatives of the MMG hull (the ones a turn and a
 # zig-zag determine best, docs/mmg.md section 8)
 DEFAULT_FREE = {1: ["mmg.Y_v", "mmg.Y_r", "mmg.N_v", "mmg.N_r", "mmg.Y_vvv", "mmg.N_vvr"],
-                0: ["hull.C22", "hull.C23", "hull.C62", "hull.C66"]}
+                0: ["hull.C21", "hull.C24", "hull.C61", "hull.C65", "hull.C66"]}
 # The synthetic trial: (file stem, kind, angle deg, side, duration after the execute s)
 SYNTHETIC = [("turning_35_starboard", "turning", 35.0, "starboard", 400.0),
              ("zigzag_10_starboard", "zigzag", 10.0, "starboard", 800.0),
@@ -91,6 +92,9 @@ def parser() -> argparse.ArgumentParser:
                          "defaults ship.u, ship.v, ship.speed 0.02 m/s, ship.psi 0.1 deg, ship.r 0.01 deg/s, ship.x, ship.y 1 m")
     ap.add_argument("--interval", type=float, default=None,
                     help="resample every record to this communication step (s; default: the records' own samples)")
+    ap.add_argument("--duration", type=float, default=None,
+                    help="fit only the first DURATION seconds of every fitted record (default: all of it; e.g. the "
+                         "turn and its first 360 deg, not a long steady circle and a pull-out)")
     ap.add_argument("--validate", nargs="+", default=[], metavar="FILE",
                     help="held-out maneuvers: their indicators measured against predicted")
     ap.add_argument("--jobs", type=int, default=2, help="worker processes, each with one FMU instance (default 2)")
@@ -259,6 +263,10 @@ def identify(args, md_vars) -> dict:
         raise UsageError("no recorded maneuver given (FILE ...)")
     base = base_parameters(args, md_vars)
     recs = load_records(args.files, args.interval)
+    if args.duration is not None:
+        if not args.duration > 0:
+            raise UsageError("--duration must be > 0")
+        recs = [trial_csv.truncate(r, args.duration) for r in recs]
     held = load_records(args.validate, args.interval) if args.validate else []
     weights = channel_weights(recs, args.channels, sigmas(args))
     probe = im.Runner(args.fmu, base)
@@ -302,6 +310,23 @@ def identify(args, md_vars) -> dict:
     return out
 
 
+def zigzag_run(runner, rec, meas: dict, values: dict, length: float) -> dict:
+    """A held-out zig-zag predicted as the test is run: the model's own heading reverses the
+    command (identify_model.synthetic at the record's sample step, execute, approach speed,
+    telegraph and check angle), not a replay of the record's rudder, which reversed at the
+    times the measured heading crossed the check angle."""
+    i0 = execute_index(rec)
+    steer = rec.steering()
+    u0 = rec.measured.get("ship.u", rec.measured.get("ship.speed"))
+    alpha = float(rec.commands.get("propulsion[1].alpha_set", rec.commands.get("propulsion[2].alpha_set"))[0])
+    dt = float(np.median(np.diff(rec.time)))
+    sim = im.synthetic(runner, "zigzag", meas["check_deg"], meas["side"], u0=float(u0[0]) if u0 is not None else 0.0,
+                       alpha=alpha, dt=dt, approach_s=float(rec.time[i0] - rec.time[0]),
+                       duration_s=float(rec.time[-1] - rec.time[i0]),
+                       steer="rudder.angle_set" if steer == "rudder.angle_set" else "pods", values=values)
+    return indicators(sim, sim.measured, length)
+
+
 def validate(args, base, fixed, free, th0, th1, held, length) -> dict:
     runner = im.Runner(args.fmu, base)
     try:
@@ -310,8 +335,11 @@ def validate(args, base, fixed, free, th0, th1, held, length) -> dict:
             meas = indicators(rec, rec.measured, length)
             pred = {}
             for label, th in (("start", th0), ("fitted", th1)):
-                sim = runner.simulate(rec, {**fixed, **dict(zip(free, map(float, th)))})
-                pred[label] = indicators(rec, sim, length)
+                values = {**fixed, **dict(zip(free, map(float, th)))}
+                if meas["maneuver"] == "zigzag":
+                    pred[label] = zigzag_run(runner, rec, meas, values, length)
+                else:
+                    pred[label] = indicators(rec, runner.simulate(rec, values), length)
             out[rec.name] = {"measured": meas, "predicted_start": pred["start"], "predicted": pred["fitted"],
                              "error_start": compare(meas, pred["start"]), "error": compare(meas, pred["fitted"])}
         return out

@@ -139,20 +139,21 @@ NOISE = {"ship.u": 0.02, "ship.v": 0.02, "ship.psi": math.radians(0.1), "ship.r"
 
 
 def synthetic(runner: Runner, kind: str, angle_deg: float, side: str, *, u0: float, alpha: float, dt: float,
-              approach_s: float, duration_s: float, steer: str = "rudder.angle_set") -> "trial_csv.Record":
+              approach_s: float, duration_s: float, steer: str = "rudder.angle_set",
+              values: dict | None = None) -> "trial_csv.Record":
     """One maneuver made by the FMU with the runner's parameters, noise-free: a straight approach
     at the steady point of the telegraph `alpha`, then at `approach_s` the steering command put
     over to `angle_deg` to `side` (kind "turning") or the zig-zag angle/angle ("zigzag": the
     command reversed at the first communication point where the heading change passed the
     angle). The commands are exactly those sampled, so a replay with the same parameters gives
-    the same track."""
+    the same track. `values`: coefficients set over the runner's base parameters."""
     sgn = 1.0 if side == "starboard" else -1.0
     a = math.radians(angle_deg)
     n = int(round((approach_s + duration_s) / dt)) + 1
     t = np.arange(n) * dt
     steers = [steer] if steer == "rudder.angle_set" else ["propulsion[1].azimuth_set", "propulsion[2].azimuth_set"]
     drive = {"propulsion[1].alpha_set": alpha, "propulsion[2].alpha_set": alpha}
-    runner._start({}, {"vessel.u_start": u0, **drive, **{s: 0.0 for s in steers}})
+    runner._start(values or {}, {"vessel.u_start": u0, **drive, **{s: 0.0 for s in steers}})
     s = runner.fmu
     out = np.empty((n, len(OUTPUTS)))
     cmd = np.zeros(n)

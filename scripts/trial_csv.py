@@ -25,7 +25,7 @@ if __name__ == "__main__":
 import numpy as np
 
 # The inputs a record may command (the FMU's input names, their SI unit). At least one steering
-# command is required.
+# command and one telegraph are required; an input not given keeps the FMU's start value.
 STEERING = ("rudder.angle_set", "propulsion[1].azimuth_set", "propulsion[2].azimuth_set")
 COMMANDS = {
     "rudder.angle_set": "rad", "propulsion[1].azimuth_set": "rad", "propulsion[2].azimuth_set": "rad",
@@ -100,6 +100,9 @@ def read(path: str) -> Record:
         raise TrialFormatError(f"{path}: column {sorted(dup)[0]!r} appears twice")
     if not any(n in STEERING for n in names):
         raise TrialFormatError(f"{path}: no steering command: one of the columns {', '.join(STEERING)} is required")
+    if not any(n in ("propulsion[1].alpha_set", "propulsion[2].alpha_set") for n in names):
+        raise TrialFormatError(f"{path}: no telegraph: propulsion[1].alpha_set or propulsion[2].alpha_set is required "
+                               "(a command not given keeps the FMU's start value, alpha_set = 0: the drive stopped)")
     if not any(n in ("ship.psi", "ship.r") for n in names):
         raise TrialFormatError(f"{path}: no heading: one of the columns ship.psi, ship.r is required")
     rows = []
@@ -162,4 +165,13 @@ def resample(rec: Record, interval: float) -> Record:
     out = Record(rec.name, t)
     out.commands = {n: v[held] for n, v in rec.commands.items()}
     out.measured = {n: np.interp(t, rec.time, v) for n, v in rec.measured.items()}
+    return out
+
+
+def truncate(rec: Record, duration: float) -> Record:
+    """The record's first `duration` seconds."""
+    keep = rec.time <= rec.time[0] + duration + 1e-9
+    out = Record(rec.name, rec.time[keep])
+    out.commands = {n: v[keep] for n, v in rec.commands.items()}
+    out.measured = {n: v[keep] for n, v in rec.measured.items()}
     return out
