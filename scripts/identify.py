@@ -217,7 +217,7 @@ def compare(measured: dict, predicted: dict) -> dict:
     err = {}
     for k, v in measured.items():
         p = predicted.get(k)
-        if not isinstance(v, float) or not isinstance(p, float):
+        if k == "check_deg" or not isinstance(v, float) or not isinstance(p, float):
             continue
         err[k.replace("_L", "_pct") if k.endswith("_L") else k] = (100.0 * (p - v) / v) if k.endswith("_L") else p - v
     return err

@@ -9,8 +9,8 @@ no licence is stated there, so they are read from wherever you keep them). Per M
 (columns time, x, y, phi, psi, u, v, p, r, delta, n; scripts/simman_indicators.py): the
 rudder command rudder.angle_set = -(delta - delta at the first sample) (SIMMAN's delta is
 + to port, the FMU's + to starboard; the neutral angle the test ran straight at, -0.8 ... -1.2
-deg, is removed because the FMU's screw turns no ship at 0 deg); both telegraphs held at 1 (the
-FMU's 15.5 kn self-propulsion point; the test held its rpm); ship.u, ship.v the earth-fixed
+deg, is removed because the FMU's screw turns no ship at 0 deg); both telegraphs held at --alpha
+(default 1: the FMU's 15.5 kn self-propulsion point, 105 rpm; the test held its 91.7 rpm); ship.u, ship.v the earth-fixed
 velocities turned into the body frame; ship.psi, ship.r as measured; ship.x, ship.y the midship
 position moved to G (--x-G, KVLCC2's 11.2 m forward). Writes DIR/<file stem>.csv.
 """
@@ -31,7 +31,7 @@ import simman_indicators
 import trial_csv
 
 
-def record(path: str, x_g: float) -> trial_csv.Record:
+def record(path: str, x_g: float, alpha: float = 1.0) -> trial_csv.Record:
     """One MARIN SIMMAN 2008 file as a record (SI, the FMU's conventions)."""
     with open(path, encoding="cp1252") as fh:
         first = fh.readline().strip()
@@ -48,7 +48,7 @@ def record(path: str, x_g: float) -> trial_csv.Record:
     c, s = np.cos(psi), np.sin(psi)
     rec = trial_csv.Record(os.path.splitext(os.path.basename(path))[0], t - t[0])
     rec.commands = {"rudder.angle_set": -np.radians(delta - delta[0]),
-                    "propulsion[1].alpha_set": np.ones_like(t), "propulsion[2].alpha_set": np.ones_like(t)}
+                    "propulsion[1].alpha_set": np.full_like(t, alpha), "propulsion[2].alpha_set": np.full_like(t, alpha)}
     rec.measured = {"ship.u": ue * c + ve * s, "ship.v": -ue * s + ve * c, "ship.psi": psi, "ship.r": np.radians(r_deg),
                     "ship.x": x + x_g * c, "ship.y": y + x_g * s}
     rec.neutral_deg = float(delta[0])  # SIMMAN's sign
@@ -60,13 +60,16 @@ def main(argv=None) -> int:
                                  epilog=__doc__.split("\n\n", 2)[2], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("files", nargs="+", help="MARIN SIMMAN 2008 free-running files (MARIN_FREE_KVLCC2_*.dat)")
     ap.add_argument("--out", required=True, help="directory of the CSV files")
+    ap.add_argument("--alpha", type=float, default=1.0,
+                    help="telegraph written for both drives (default 1: the FMU's KVLCC2 self-propulsion point, 105 rpm; "
+                         "0.873 gives the tests' 91.7 rpm, the speed then set by mmg.R0)")
     ap.add_argument("--x-G", type=float, default=11.2, dest="x_g",
                     help="position of G forward of midship (m; default 11.2, KVLCC2's)")
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     for path in args.files:
         try:
-            rec = record(path, args.x_g)
+            rec = record(path, args.x_g, args.alpha)
         except (OSError, ValueError) as exc:
             print(f"simman_trial: {exc}", file=sys.stderr)
             return 2
