@@ -19,7 +19,7 @@ residuals per maneuver and channel, and for every --validate FILE (maneuvers not
 fit) its turning indicators (advance, transfer, tactical diameter) or zig-zag overshoots,
 measured against predicted with the start and the fitted coefficients (a turn replays the
 record's command; a zig-zag is run by the model, its own heading reversing the command). --json prints one JSON
-object instead. Writes nothing (except DIR with --make-synthetic).
+object instead. Writes nothing but --plot's figure and --make-synthetic's files.
 
 --make-synthetic DIR writes the synthetic sea trial of docs/mmg.md section 8 made by the FMU
 with the vessel's own coefficients (KVLCC2's captive set for --vessel kvlcc2) plus measurement
@@ -101,6 +101,9 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--max-iter", type=int, default=30, help="Levenberg-Marquardt iterations at most (default 30)")
     ap.add_argument("--fmu", default=os.environ.get("ELECTRIC_SHIP_FMU", os.path.join(REPO, "target", "fmu", "ElectricShip.fmu")),
                     help="the FMU (default $ELECTRIC_SHIP_FMU or target/fmu/ElectricShip.fmu)")
+    ap.add_argument("--plot", metavar="PNG", default=None,
+                    help="write a figure: per record its track and heading, measured and predicted from the start and "
+                         "the fitted coefficients")
     ap.add_argument("--json", action="store_true", help="print one JSON object instead of the report")
     ap.add_argument("--make-synthetic", metavar="DIR", default=None,
                     help="write the synthetic trial's four CSV files to DIR and exit")
@@ -267,7 +270,7 @@ def identify(args, md_vars) -> dict:
         if not args.duration > 0:
             raise UsageError("--duration must be > 0")
         recs = [trial_csv.truncate(r, args.duration) for r in recs]
-    held = load_records(args.validate, args.interval) if args.validate else []
+    held = load_records(args.validate, None) if args.validate else []  # as recorded: the execute not moved
     weights = channel_weights(recs, args.channels, sigmas(args))
     probe = im.Runner(args.fmu, base)
     try:
@@ -292,7 +295,8 @@ def identify(args, md_vars) -> dict:
         th0 = np.array([theta0[n] for n in free])
         res = fit.levenberg_marquardt(prob, th0, max_iter=args.max_iter, log=log)
         stats = fit.statistics(res)
-        rms0 = fit.rms_per_channel(prob, prob.simulate([th0])[0], prob.pose0)
+        start_sims = prob.simulate([th0])[0]
+        rms0 = fit.rms_per_channel(prob, start_sims, prob.pose0)
         rms1 = fit.rms_per_channel(prob, res["sims"], res["pose"])
     finally:
         prob.close()
@@ -303,8 +307,15 @@ def identify(args, md_vars) -> dict:
                                 "ci95": float(stats["ci95"][i])} for i, n in enumerate(free)},
            "correlation": [[float(x) for x in row] for row in stats["corr"]],
            "rms_start": rms0, "rms": rms1}
+    plots = [(f"fitted: {r.name}", r.time, {"measured": r.measured, "start": t0, "fitted": t1})
+             for r, t0, t1 in zip(recs, prob.tracks(start_sims, prob.pose0), prob.tracks(res["sims"], res["pose"]))]
     if held:
-        out["validation"] = validate(args, base, fixed, free, th0, res["theta"], held, length)
+        out["validation"] = validate(args, base, fixed, free, th0, res["theta"], held, length, plots)
+    if args.plot:
+        import identify_plot
+
+        identify_plot.plot(args.plot, plots, length)
+        out["plot"] = args.plot
     out["runtime_s"] = time.monotonic() - t_start
     out["fmu_runs"] = prob.runs
     return out
@@ -324,24 +335,27 @@ def zigzag_run(runner, rec, meas: dict, values: dict, length: float) -> dict:
                        alpha=alpha, dt=dt, approach_s=float(rec.time[i0] - rec.time[0]),
                        duration_s=float(rec.time[-1] - rec.time[i0]),
                        steer="rudder.angle_set" if steer == "rudder.angle_set" else "pods", values=values)
-    return indicators(sim, sim.measured, length)
+    return indicators(sim, sim.measured, length), im.to_record_frame(rec, sim.measured)
 
 
-def validate(args, base, fixed, free, th0, th1, held, length) -> dict:
+def validate(args, base, fixed, free, th0, th1, held, length, plots: list) -> dict:
     runner = im.Runner(args.fmu, base)
     try:
         out = {}
         for rec in held:
             meas = indicators(rec, rec.measured, length)
-            pred = {}
+            pred, tracks = {}, {"measured": rec.measured}
             for label, th in (("start", th0), ("fitted", th1)):
                 values = {**fixed, **dict(zip(free, map(float, th)))}
                 if meas["maneuver"] == "zigzag":
-                    pred[label] = zigzag_run(runner, rec, meas, values, length)
+                    pred[label], tracks[label] = zigzag_run(runner, rec, meas, values, length)
+                    tracks[label]["time"] = rec.time[0] + np.arange(len(tracks[label]["ship.psi"])) * float(np.median(np.diff(rec.time)))
                 else:
-                    pred[label] = indicators(rec, runner.simulate(rec, values), length)
+                    tracks[label] = runner.simulate(rec, values)
+                    pred[label] = indicators(rec, tracks[label], length)
             out[rec.name] = {"measured": meas, "predicted_start": pred["start"], "predicted": pred["fitted"],
                              "error_start": compare(meas, pred["start"]), "error": compare(meas, pred["fitted"])}
+            plots.append((f"held out: {rec.name}", rec.time, tracks))
         return out
     finally:
         runner.close()

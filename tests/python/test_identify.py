@@ -95,15 +95,20 @@ def test_fit_residuals_are_the_noise(fitted):
         assert math.degrees(fitted["rms_start"][rec]["ship.psi"]) > 1.0
 
 
+H = "time,rudder.angle_set,propulsion[1].alpha_set,"
 BAD = [
     ("ship.u,time,rudder.angle_set,ship.psi\n", "first column must be time"),
-    ("time,ship.psi [deg]\n", "no steering command"),
-    ("time,rudder.angle_set,ship.x\n", "no heading"),
-    ("time,rudder.angle_set [deg],ship.psi [grad]\n", "column 'ship.psi': unit [grad]"),
-    ("time,rudder.angle_set,ship.heading\n", "'ship.heading' is neither time"),
-    ("time,rudder.angle_set,ship.psi\n0,0,0\n1,0,x\n2,0,0\n", "column 'ship.psi': 'x' is not a number"),
-    ("time,rudder.angle_set,ship.psi\n0,0,0\n0,0,0\n2,0,0\n", "column 'time': sample 2"),
-    ("time,rudder.angle_set,ship.psi\n0,0,0\n1,0\n2,0,0\n", "2 values for 3 columns"),
+    ("time,propulsion[1].alpha_set,ship.psi [deg]\n", "no steering command"),
+    ("time,rudder.angle_set,ship.psi [deg]\n", "no telegraph"),
+    (H + "ship.x\n", "no heading"),
+    (H + "ship.psi [grad]\n", "column 'ship.psi': unit [grad]"),
+    (H + "ship.heading\n", "'ship.heading' is neither time"),
+    (H + "ship.psi,ship.psi\n", "'ship.psi' appears twice"),
+    (H + "ship.psi\n0,0,1,0\n1,0,1,x\n2,0,1,0\n", "column 'ship.psi': 'x' is not a number"),
+    (H + "ship.psi\n0,0,1,0\n1,0,1,nan\n2,0,1,0\n", "sample 2, column 'ship.psi': not a finite number"),
+    (H + "ship.psi\n0,0,1,0\n0,0,1,0\n2,0,1,0\n", "column 'time': sample 2"),
+    (H + "ship.psi\n0,0,1,0\n1,0\n2,0,1,0\n", "2 values for 4 columns"),
+    (H + "ship.psi\n0,0,1,0\n1,0,1,0\n", "2 samples; at least 3"),
 ]
 
 
@@ -121,8 +126,27 @@ def test_units_in_brackets_are_converted(tmp_path):
     import trial_csv
 
     f = tmp_path / "units.csv"
-    f.write_text("# a comment\ntime [s],rudder.angle_set [deg],ship.r [deg/s],ship.u [kn]\n0,0,0,10\n1,35,1,10\n2,35,2,10\n")
+    f.write_text("# a comment\ntime [s],rudder.angle_set [deg],propulsion[2].alpha_set,ship.r [deg/s],ship.u [kn]\n"
+                 "0,0,1,0,10\n1,35,1,1,10\n2,35,1,2,10\n")
     rec = trial_csv.read(str(f))
     assert rec.commands["rudder.angle_set"][1] == pytest.approx(35 * math.pi / 180)
     assert rec.measured["ship.r"][2] == pytest.approx(2 * math.pi / 180)
     assert rec.measured["ship.u"][0] == pytest.approx(10 * 1852 / 3600)
+
+
+def test_readme_and_docs_command_lines_parse():
+    """Every `scripts/identify ...` line of the README's and docs/mmg.md's code blocks is one its
+    parser takes (SystemExit 2 if not)."""
+    import shlex
+
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import identify as ident
+
+    found = 0
+    for doc in (ROOT / "README.md", ROOT / "docs" / "mmg.md"):
+        text = doc.read_text().replace("\\\n", " ")
+        for line in text.splitlines():
+            if line.startswith("scripts/identify "):
+                ident.parser().parse_args(shlex.split(line)[1:])
+                found += 1
+    assert found >= 4
