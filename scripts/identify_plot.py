@@ -39,5 +39,5 @@ def plot(path: str, items: list, length: float) -> None:
         ax_xy.grid(True, lw=0.3)
         ax_psi.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    fig.savefig(path, dpi=70)
     plt.close(fig)
