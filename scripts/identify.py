@@ -204,7 +204,8 @@ def indicators(rec, track: dict, length: float) -> dict:
            "ship.psi": track.get("ship.psi", psi), "ship.r": track.get("ship.r"), "ship.u": speed}
     if np.max(np.abs(psi[i0:] - psi[i0])) >= math.pi:
         if res["ship.x"] is None or res["ship.y"] is None:
-            return {"maneuver": "turning"}
+            return {"maneuver": "turning", "side": "starboard" if sign > 0 else "port",
+                    "note": "no ship.x, ship.y columns: no turning indicators"}
         ind = st.track_indicators(res, t0, length)
         return {"maneuver": "turning", "side": "starboard" if sign > 0 else "port",
                 **{k + "_L": (None if ind[k] is None else ind[k] / length) for k in ("advance", "transfer", "tactical_diameter")}}
@@ -253,7 +254,9 @@ def make_synthetic(args, md_vars) -> dict:
         runner.close()
 
 
-def start_values(args, runner, free: list, base_coeffs: dict) -> dict:
+def start_values(args, runner, free: list) -> dict:
+    """The free coefficients' start: --perturb, or --start (a value given by --set is kept either
+    way: the estimate keeps an explicit value, section 5)."""
     if args.perturb is not None:
         pre = im.coefficients(runner, free, "preset")
         return {n: v * (1.0 + args.perturb) for n, v in pre.items()}
@@ -282,8 +285,7 @@ def identify(args, md_vars) -> dict:
         rest = [n for n in im.hull_names(hull_model) if n not in free]
         fixed = im.coefficients(probe, rest, args.base)
         fixed.update({k: v for k, v in base.items() if k in rest})
-        theta0 = start_values(args, probe, free, fixed)
-        theta0.update({k: v for k, v in base.items() if k in free and args.perturb is None and args.start == "preset"})
+        theta0 = start_values(args, probe, free)
         length = probe.read(["ship.L"])["ship.L"]
     finally:
         probe.close()
@@ -331,7 +333,8 @@ def zigzag_run(runner, rec, meas: dict, values: dict, length: float) -> dict:
     u0 = rec.measured.get("ship.u", rec.measured.get("ship.speed"))
     alpha = float(rec.commands.get("propulsion[1].alpha_set", rec.commands.get("propulsion[2].alpha_set"))[0])
     dt = float(np.median(np.diff(rec.time)))
-    sim = im.synthetic(runner, "zigzag", meas["check_deg"], meas["side"], u0=float(u0[0]) if u0 is not None else 0.0,
+    sim = im.synthetic(runner, "zigzag", meas["check_deg"], meas["side"],
+                       u0=float(u0[0]) if u0 is not None and u0[0] > 0 else runner.service_speed(),
                        alpha=alpha, dt=dt, approach_s=float(rec.time[i0] - rec.time[0]),
                        duration_s=float(rec.time[-1] - rec.time[i0]),
                        steer="rudder.angle_set" if steer == "rudder.angle_set" else "pods", values=values)
@@ -386,6 +389,8 @@ def fmt_report(out: dict) -> str:
         keys = [k for k in m if k.endswith("_L") or k.endswith("_deg") and k != "check_deg"]
         lines += ["", f"held out: {rec} ({m['maneuver']}{' ' + format(m['check_deg'], 'g') if 'check_deg' in m else ''}, "
                       f"{m.get('side', '')}): measured / predicted from the start / fitted"]
+        if "note" in m:
+            lines.append(f"  {m['note']}")
         for k in keys:
             val = lambda d: "n/a" if d.get(k) is None else f"{d[k]:.3f}"  # noqa: E731
             e = v["error"].get(k.replace("_L", "_pct") if k.endswith("_L") else k)

@@ -61,6 +61,13 @@ class Runner:
         except Exception as exc:  # fmpy raises its own exception class on fmi2Error
             raise SimulationError(f"initialization refused: {exc}") from exc
 
+    def service_speed(self) -> float:
+        """ship.v0 of the base parameters: the steady start's first guess of a record that
+        measures no speed (the speed itself is solved from the telegraph)."""
+        if not hasattr(self, "_v0"):
+            self._v0 = self.read(["ship.v0"])["ship.v0"]
+        return self._v0
+
     def read(self, names: list[str], values: dict | None = None) -> dict:
         """The values of `names` after initialization with `values` (e.g. effective.* parameters)."""
         self._start(values or {}, {})
@@ -74,7 +81,7 @@ class Runner:
     def simulate_raw(self, rec: "trial_csv.Record", values: dict) -> dict:
         """As simulate, in the FMU's frame (the track from the origin at heading 0)."""
         u0 = rec.measured.get("ship.u", rec.measured.get("ship.speed"))
-        extra = {"vessel.u_start": float(u0[0]) if u0 is not None and u0[0] > 0 else float(self.base.get("vessel.u_start", 0.0))}
+        extra = {"vessel.u_start": float(u0[0]) if u0 is not None and u0[0] > 0 else self.service_speed()}
         extra.update({n: float(v[0]) for n, v in rec.commands.items()})
         self._start(values, extra)
         s = self.fmu
