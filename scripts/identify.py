@@ -374,9 +374,10 @@ def fmt_report(out: dict) -> str:
     for n in names:
         c = out["coefficients"][n]
         lines.append(f"{n:<14}{c['start']:>12.5g}{c['fitted']:>12.5g}{c['ci95']:>11.3g}")
-    lines += ["", "correlation", " " * 14 + "".join(f"{n[-7:]:>8}" for n in names)]
+    short = [n.split(".", 1)[-1][:9] for n in names]
+    lines += ["", "correlation", " " * 14 + "".join(f"{n:>10}" for n in short)]
     for n, row in zip(names, out["correlation"]):
-        lines.append(f"{n:<14}" + "".join(f"{x:>8.3f}" for x in row))
+        lines.append(f"{n:<14}" + "".join(f"{x:>10.3f}" for x in row))
     lines += ["", "RMS residual per record and channel (start -> fitted; deg, deg/s, m/s, m)"]
     for rec, chans in out["rms"].items():
         parts = []

@@ -135,6 +135,10 @@ def levenberg_marquardt(prob: Problem, theta0: np.ndarray, *, rel_step: float = 
     lam, it = 1e-3, 0
     for it in range(1, max_iter + 1):
         jq = jacobian(prob, theta, pose, sims, r, h) * scale  # d r / d q, q = z / scale
+        dead = [prob.names[j] for j in range(p) if not np.any(jq[:, j])]
+        if dead:
+            raise im.SimulationError(f"--free {dead[0]}: changing it changes no simulated sample (is it a "
+                                     "coefficient of the hull in use, hull.model?)")
         a, g = jq.T @ jq, jq.T @ r
         accepted = False
         for _ in range(12):

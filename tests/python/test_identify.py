@@ -150,3 +150,11 @@ def test_readme_and_docs_command_lines_parse():
                 ident.parser().parse_args(shlex.split(line)[1:])
                 found += 1
     assert found >= 4
+
+
+def test_a_free_coefficient_of_the_other_hull_is_refused(fmu_path, trial):
+    """The example vessel has the paper hull: mmg.N_r moves nothing, and the fit says so instead
+    of reporting a zero-width interval."""
+    p = identify(fmu_path, "--vessel", "example", "--free", "mmg.N_r", "--max-iter", "1",
+                 trial / "turning_35_starboard.csv", check=False)
+    assert p.returncode == 2 and "--free mmg.N_r: changing it changes no simulated sample" in p.stderr, p.stderr
