@@ -14,15 +14,17 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
+from conftest import package_env
+from electricship import identify as ident
+from electricship import trial_csv
+
 ROOT = Path(__file__).resolve().parents[2]
-IDENTIFY = ROOT / "scripts" / "identify.py"
 # KVLCC2's captive values (Yasukawa & Yoshimura 2015, the preset; scripts/published_hulls.py)
 CAPTIVE = {"mmg.Y_v": -0.315, "mmg.Y_r": 0.083, "mmg.N_v": -0.137, "mmg.N_r": -0.049, "mmg.Y_vvv": -1.607,
            "mmg.N_vvr": -0.294}
@@ -31,9 +33,9 @@ HELD = ("zigzag_20_starboard", "turning_35_port")
 
 
 def identify(fmu_path, *args, check=True):
-    env = dict(os.environ, ELECTRIC_SHIP_FMU=str(fmu_path))
-    p = subprocess.run([sys.executable, str(IDENTIFY), *map(str, args)], capture_output=True, text=True, env=env,
-                       cwd=ROOT, timeout=300)
+    env = dict(package_env(), ELECTRIC_SHIP_FMU=str(fmu_path))
+    p = subprocess.run([sys.executable, "-m", "electricship.identify", *map(str, args)], capture_output=True,
+                       text=True, env=env, cwd=ROOT, timeout=300)
     if check:
         assert p.returncode == 0, p.stderr
     return p
@@ -122,9 +124,6 @@ def test_bad_files_are_refused_naming_the_column(fmu_path, tmp_path, text, messa
 
 
 def test_units_in_brackets_are_converted(tmp_path):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import trial_csv
-
     f = tmp_path / "units.csv"
     f.write_text("# a comment\ntime [s],rudder.angle_set [deg],propulsion[2].alpha_set,ship.r [deg/s],ship.u [kn]\n"
                  "0,0,1,0,10\n1,35,1,1,10\n2,35,1,2,10\n")
@@ -138,9 +137,6 @@ def test_readme_and_docs_command_lines_parse():
     """Every `scripts/identify ...` line of the README's and docs/mmg.md's code blocks is one its
     parser takes (SystemExit 2 if not)."""
     import shlex
-
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import identify as ident
 
     found = 0
     for doc in (ROOT / "README.md", ROOT / "docs" / "mmg.md"):
