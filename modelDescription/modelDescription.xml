@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{2d3f69f7-0635-8d92-a083-781ecfde1f60}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{6634c2c7-8636-8aa3-b6c6-e95a179bf1a5}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1480,8 +1480,8 @@
     <ScalarVariable name="mmg.gamma_R_neg" valueReference="15144" description="Flow straightening gamma_R for beta_R &lt; 0 (1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.395"/>
     </ScalarVariable>
-    <ScalarVariable name="hull.estimate_nonlinear" valueReference="15160" description="Regression of the nonlinear MMG derivatives X&apos;_vv ... N&apos;_rrr that hull.estimate uses: 0 = Yoshimura &amp; Masumoto 2012 with Lee et al. 1998&apos;s X&apos;_rr, 1 = Lee et al. 1998 (Yoshimura &amp; Masumoto&apos;s where Lee&apos;s form is ambiguous), 2 = as 1 with Yoshimura &amp; Masumoto&apos;s N&apos;_vvr and N&apos;_rrr (default: the closest on the out-of-sample S-175); docs/mmg.md sections 5, 5a" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="2"/>
+    <ScalarVariable name="hull.estimate_nonlinear" valueReference="15160" description="Regression of the nonlinear MMG derivatives X&apos;_vv ... N&apos;_rrr that hull.estimate uses: 0 = Yoshimura &amp; Masumoto 2012 with Lee et al. 1998&apos;s X&apos;_rr, 1 = Lee et al. 1998 (Yoshimura &amp; Masumoto&apos;s where Lee&apos;s form is ambiguous), 2 = as 1 with Yoshimura &amp; Masumoto&apos;s N&apos;_vvr and N&apos;_rrr, 3 = per term the published regression nearest to KVLCC2&apos;s and KCS&apos;s captive values (default; validated out of sample on the S-175); docs/mmg.md sections 5, 5a, 5b" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="effective.hull.C11" valueReference="15800" description="hull.C11 in use (1): its estimate from the particulars if hull.estimate is true and hull.C11 was not set, else hull.C11 (docs/mmg.md section 5)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1"/>

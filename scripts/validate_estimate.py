@@ -19,15 +19,23 @@ Prints a table (or --json: one JSON object, lengths in ship lengths L, angles in
 nothing. Each hull takes about 4 runs of the FMU (--no-zigzag: 2).
 
 --family selects the regression of the estimate's nonlinear derivatives (hull.estimate_nonlinear,
-docs/mmg.md section 5): yoshimura (0, Yoshimura & Masumoto 2012), lee (1, Lee et al. 1998) or lee-ym-yaw (2, Lee
-et al. with Yoshimura & Masumoto's N'_vvr and N'_rrr: the FMU's default, and this script's).
+docs/mmg.md section 5): yoshimura (0, Yoshimura & Masumoto 2012), lee (1, Lee et al. 1998), lee-ym-yaw (2, Lee
+et al. with Yoshimura & Masumoto's N'_vvr and N'_rrr) or audited (3, per term the regression nearest to KVLCC2's
+and KCS's captive values, docs/mmg.md section 5b: the FMU's default, and this script's).
 
-Usage: scripts/validate-estimate [--hull kcs ...] [--family yoshimura|lee|lee-ym-yaw] [--keep linear|nonlinear]
+--json: one JSON object, one entry per hull; each has "indicators": the advance and tactical diameter
+(in L) of the 35 deg turn and the 10/10 first and second overshoots (deg), each as {"estimate",
+"published", "error"} with the error in % (lengths) or deg (overshoots), null where not reached; and
+the details ("published", "estimate": every figure and coefficient in use; "forces"). The FMU's log
+goes to stderr, so stdout is the JSON object alone.
+
+Usage: scripts/validate-estimate [--hull kcs ...] [--family yoshimura|lee|lee-ym-yaw|audited] [--keep linear|nonlinear]
                                  [--no-zigzag] [--json] [--fmu PATH]
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -56,8 +64,10 @@ GROUPS = {"linear": ("m_x", "m_y", "J_z", "Y_v", "Y_r", "N_v", "N_r"),
           "nonlinear": ("X_vv", "X_vr", "X_rr", "X_vvvv", "Y_vvv", "Y_vvr", "Y_vrr", "Y_rrr", "N_vvv", "N_vvr", "N_vrr",
                         "N_rrr")}
 # --family: the value of hull.estimate_nonlinear (mmg_regress::NonlinearFamily)
-FAMILIES = {"yoshimura": 0, "lee": 1, "lee-ym-yaw": 2}
-DEFAULT_FAMILY = "lee-ym-yaw"  # the FMU's start value of hull.estimate_nonlinear
+FAMILIES = {"yoshimura": 0, "lee": 1, "lee-ym-yaw": 2, "audited": 3}
+DEFAULT_FAMILY = "audited"  # the FMU's start value of hull.estimate_nonlinear
+# --json's indicators: (key, "%" relative error of a length or "deg" difference of an angle)
+INDICATORS = (("advance_L", "%"), ("tactical_diameter_L", "%"), ("overshoot1_deg", "deg"), ("overshoot2_deg", "deg"))
 DRIFT_DEG = (5.0, 10.0, 15.0, 20.0)
 R_PRIME = (0.2, 0.3, 0.4, 0.5, 0.6)
 
@@ -73,8 +83,9 @@ def parser() -> argparse.ArgumentParser:
                          "Y'_r, N'_v, N'_r) or nonlinear (X'_vv ... N'_rrr) coefficients, estimate only the others")
     ap.add_argument("--family", choices=tuple(FAMILIES), default=DEFAULT_FAMILY,
                     help="the estimate's nonlinear regression: yoshimura = Yoshimura & Masumoto 2012, "
-                         "lee = Lee et al. 1998, lee-ym-yaw = Lee et al. with Yoshimura & Masumoto's N'_vvr, N'_rrr "
-                         "(hull.estimate_nonlinear 0 / 1 / 2; default lee-ym-yaw, as the FMU's)")
+                         "lee = Lee et al. 1998, lee-ym-yaw = Lee et al. with Yoshimura & Masumoto's N'_vvr, N'_rrr, "
+                         "audited = per term the regression nearest to KVLCC2's and KCS's captive values "
+                         "(hull.estimate_nonlinear 0 / 1 / 2 / 3; default audited, as the FMU's)")
     ap.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
     ap.add_argument("--fmu", default=None, help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
     return ap
@@ -231,6 +242,22 @@ def _rel(e, p):
     return None if e is None or p is None else (e - p) / p
 
 
+def indicators(r: dict) -> dict:
+    """The hull's indicators as --json prints them: {key: {"estimate", "published", "error"}}, the
+    error in % for the lengths, in deg for the overshoots (None where either is missing)."""
+    out = {}
+    for key, unit in INDICATORS:
+        if key not in r["published"]:
+            continue
+        e, p = r["estimate"][key], r["published"][key]
+        if e is None or p is None:
+            err = None
+        else:
+            err = 100.0 * (e - p) / p if unit == "%" else e - p
+        out[key] = {"estimate": e, "published": p, "error": err, "error_unit": unit}
+    return out
+
+
 def table(out: dict) -> list[str]:
     lines = []
     for key, r in out.items():
@@ -258,10 +285,12 @@ def main(argv=None) -> int:
     args = parser().parse_args(argv)
     import fmu_instance
 
-    out = validate(args.fmu or fmu_instance.default_fmu(), args.hull, zigzag=not args.no_zigzag, keep=args.keep,
-                   family=args.family)
+    with contextlib.redirect_stdout(sys.stderr):  # fmpy prints the FMU's log messages
+        out = validate(args.fmu or fmu_instance.default_fmu(), args.hull, zigzag=not args.no_zigzag, keep=args.keep,
+                       family=args.family)
     if args.json:
-        print(json.dumps(out, indent=1))
+        print(json.dumps({k: {"name": r["name"], "family": args.family, "indicators": indicators(r), **r}
+                          for k, r in out.items()}, indent=1))
     else:
         print("\n".join(table(out)))
     return 0

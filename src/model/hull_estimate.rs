@@ -91,7 +91,7 @@ pub struct Family {
 }
 
 /// The formula families checked (module doc). Söding's m′_x, the cross-flow C_D and R′_0 are not.
-pub const FAMILIES: [Family; 5] = [
+pub const FAMILIES: [Family; 6] = [
     Family {
         name: "Clarke, Gedling & Hine (1983) linear derivatives and sway/yaw added masses",
         range_source: "validated over KVLCC2, KCS and S-175: 35 deg turn's advance and tactical diameter within 25 % of \
@@ -126,6 +126,7 @@ pub const FAMILIES: [Family; 5] = [
     },
     LEE_1998,
     LEE_1998_YAW_YOSHIMURA,
+    AUDITED,
 ];
 
 /// Lee et al. (1998)'s nonlinear family (`hull.estimate_nonlinear` = 1, `mmg_regress.rs`): the
@@ -154,6 +155,23 @@ const LEE_1998_YAW_YOSHIMURA: Family = Family {
         (Particular::BeamDraft, 2.78, 2.99),
     ],
     nonlinear: Some(NonlinearFamily::Lee1998YawYoshimura),
+};
+
+/// `hull.estimate_nonlinear` = 3 (`mmg_regress::audited`, the default): per term the regression
+/// nearest to KVLCC2's and KCS's captive values, and the span it was validated over (docs/mmg.md §5b).
+const AUDITED: Family = Family {
+    name: "per-term audited nonlinear MMG derivatives (Yoshimura & Masumoto 2012, Lee et al. 1998, Kijima et al. 1990; \
+           hull.estimate_nonlinear = 3)",
+    range_source: "validated over KVLCC2, KCS and S-175 (35 deg turn's advance and tactical diameter within 25 % of the \
+                   published-coefficient hull, alone or with Clarke et al.'s: tactical diameter +16.0 %, +19.2 %, -23.5 %); \
+                   its terms were chosen on KVLCC2's and KCS's captive values, the S-175 not used; \
+                   scripts/validate-estimate, docs/mmg.md §5b; the regressions' own data ranges are unknown",
+    ranges: &[
+        (Particular::BlockCoefficient, 0.56, 0.81),
+        (Particular::LengthBeam, 5.51, 7.15),
+        (Particular::BeamDraft, 2.78, 2.99),
+    ],
+    nonlinear: Some(NonlinearFamily::Audited),
 };
 
 /// The particulars of the ship parameters (sea water, k_zz = 0.25 L, C_D = 0.9).
@@ -466,16 +484,16 @@ mod tests {
     #[test]
     fn on_kvlcc2_an_explicit_mmg_derivative_wins_and_the_nonlinear_ones_follow_the_regression() {
         let mut p = Params { hull_estimate: true, ..vessel::kvlcc2() };
-        // the default family: Lee et al. with Yoshimura & Masumoto's N'_vvr, N'_rrr (docs/mmg.md §5a)
-        assert_eq!(p.hull_estimate_nonlinear, 2);
+        // the default family: per term the regression nearest to KVLCC2's and KCS's captive values (docs/mmg.md §5b)
+        assert_eq!(p.hull_estimate_nonlinear, 3);
         p.mmg.y_vvv = -1.0; // set by the user (KVLCC2's own is -1.607)
         p.mmg.m_y = 0.2; // set by the user: X'_vr must take it
         let (out, warnings) = apply(&p).unwrap();
         assert_eq!(out.mmg.y_vvv, -1.0);
         assert_eq!(out.mmg.m_y, 0.2);
-        let nl = NonlinearFamily::Lee1998YawYoshimura.nonlinear(&particulars(&p), 0.2);
-        assert_eq!((out.mmg.x_vr, out.mmg.n_vvr, out.mmg.y_vrr), (nl.x[1], nl.n[1], nl.y[2]));
-        assert_ne!(out.mmg.y_vrr, crate::model::mmg_regress::nonlinear(&particulars(&p), 0.2).y[2]); // Lee's, not Y&M's
+        let nl = NonlinearFamily::Audited.nonlinear(&particulars(&p), 0.2);
+        assert_eq!((out.mmg.x_vr, out.mmg.n_vvr, out.mmg.y_vvr), (nl.x[1], nl.n[1], nl.y[1]));
+        assert_ne!(out.mmg.x_vr, crate::model::mmg_regress::nonlinear(&particulars(&p), 0.2).x[1]); // (m)'s sign, not (a)'s
         assert_ne!(out.mmg.n_vvr, vessel::kvlcc2().mmg.n_vvr);
         // KVLCC2 is inside every range: no range warning, only the summary
         assert!(!warnings.iter().any(|w| w.contains("outside")), "{warnings:?}");
@@ -539,7 +557,7 @@ mod tests {
         assert!(!w0.iter().any(|w| w.contains(LEE_1998.name)), "{w0:?}");
         assert_eq!(w1.iter().filter(|w| w.contains(LEE_1998.name) && w.contains("on no published hull")).count(), 1, "{w1:?}");
         assert!(!w1.iter().any(|w| w.contains("outside")), "{w1:?}");
-        let bad = Params { hull_estimate_nonlinear: 3, ..p };
+        let bad = Params { hull_estimate_nonlinear: 4, ..p };
         assert!(apply(&bad).is_err());
     }
 

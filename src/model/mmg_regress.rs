@@ -20,6 +20,10 @@
 //! Y′_vrr, N′_vvr, N′_vrr (only the other has them); where the two transcriptions disagree
 //! (X′_vr, Y′_rrr, N′_vvv) or Lee has no term (X′_vvvv), Yoshimura & Masumoto's is kept.
 //! [`NonlinearFamily::Lee1998YawYoshimura`] (= 2) takes Yoshimura & Masumoto's N′_vvr and N′_rrr too.
+//!
+//! [`NonlinearFamily::Audited`] (= 3, the default): per term the published regression nearest to
+//! the captive values of KVLCC2 and KCS (docs/mmg.md §5b, `scripts/estimate_audit.py`); the
+//! S-175 validates it and was not used in the choice.
 
 use super::hull::Particulars;
 use super::ModelError;
@@ -36,6 +40,9 @@ pub enum NonlinearFamily {
     /// on the S-175, not used in the choice, the closest of the three (tactical diameter −39 %
     /// against −69 % for 0, docs/mmg.md §5a).
     Lee1998YawYoshimura,
+    /// 3 (the default): term by term the published regression nearest to KVLCC2's and KCS's
+    /// captive values (docs/mmg.md §5b): [`audited`].
+    Audited,
 }
 
 impl NonlinearFamily {
@@ -45,11 +52,12 @@ impl NonlinearFamily {
             0 => Ok(Self::YoshimuraMasumoto2012),
             1 => Ok(Self::Lee1998),
             2 => Ok(Self::Lee1998YawYoshimura),
+            3 => Ok(Self::Audited),
             k => Err(ModelError::param(
                 "hull.estimate_nonlinear",
                 f64::from(k),
-                "must be 0 (Yoshimura & Masumoto 2012), 1 (Lee et al. 1998) or 2 (Lee et al. with Yoshimura & \
-                 Masumoto's N'_vvr, N'_rrr)",
+                "must be 0 (Yoshimura & Masumoto 2012), 1 (Lee et al. 1998), 2 (Lee et al. with Yoshimura & \
+                 Masumoto's N'_vvr, N'_rrr) or 3 (per term the regression nearest to KVLCC2's and KCS's captive values)",
             )),
         }
     }
@@ -65,6 +73,7 @@ impl NonlinearFamily {
                 let lee = lee1998(part, &ym);
                 Nonlinear { n: [lee.n[0], ym.n[1], lee.n[2], ym.n[3]], ..lee }
             }
+            Self::Audited => audited(part, m_y),
         }
     }
 }
@@ -136,6 +145,39 @@ fn lee1998(part: &Particulars, ym: &Nonlinear) -> Nonlinear {
             (-1.722 + 22.997 * cbl - 77.268 * cbl * cbl) * l_d,     // N′_vvr (b only)
             (-0.0005 + 0.00594 * cb * d_b) * l_d,                   // N′_vrr (b only)
             -0.0572 * l_d + 0.03 * cb,                              // N′_rrr (a = b)
+        ],
+    }
+}
+
+/// Family 3 (docs/mmg.md §5b): per term the published form whose values are nearest (sum of
+/// |estimate − captive| over KVLCC2 and KCS) to those two hulls' captive sets, among the
+/// transcriptions of Yoshimura & Masumoto (2012), Lee et al. (1998) and Kijima et al. (1990)'s
+/// cross terms. "(m)": Yoshimura & Masumoto as read in their J. JASNAOE 14 (2011) version by a
+/// third transcription (docs/mmg.md §5b), where it differs from (a) and (b) of §5.
+pub fn audited(part: &Particulars, m_y: f64) -> Nonlinear {
+    let cb = part.block_coefficient();
+    let l_b = part.length / part.beam;
+    let cbl = cb / l_b; // C_B B/L
+    let d_b = part.draft / part.beam;
+    let l_d = part.length / part.draft;
+    Nonlinear {
+        x: [
+            1.15 * cbl - 0.18,                   // X′_vv: Yoshimura & Masumoto
+            -m_y + 1.91 * cbl - 0.08,            // X′_vr: Yoshimura & Masumoto (m)
+            (-0.0027 + 0.0076 * cb * d_b) * l_d, // X′_rr: Lee et al.
+            0.0,                                 // X′_vvvv: none (Lee et al. have no such term)
+        ],
+        y: [
+            -(0.185 * l_b + 0.48),             // Y′_vvv: Yoshimura & Masumoto (m)
+            1.5 * d_b * cb - 0.65,             // Y′_vvr: Kijima et al. Y′_ββr (β² = v′²)
+            -(0.26 * (1.0 - cb) * l_b + 0.11), // Y′_vrr: Yoshimura & Masumoto
+            -0.051,                            // Y′_rrr: Yoshimura & Masumoto
+        ],
+        n: [
+            0.69 * cb - 0.66,                     // N′_vvv: Yoshimura & Masumoto
+            1.55 * cbl - 0.76,                    // N′_vvr: Yoshimura & Masumoto
+            (-0.0005 + 0.00594 * cb * d_b) * l_d, // N′_vrr: Lee et al.
+            0.25 * cbl - 0.056,                   // N′_rrr: Yoshimura & Masumoto
         ],
     }
 }
@@ -247,8 +289,32 @@ mod tests {
     #[test]
     fn an_unknown_family_is_refused_by_name() {
         assert_eq!(NonlinearFamily::from_index(1).unwrap(), NonlinearFamily::Lee1998);
-        let e = NonlinearFamily::from_index(3).unwrap_err().to_string();
+        assert_eq!(NonlinearFamily::from_index(3).unwrap(), NonlinearFamily::Audited);
+        let e = NonlinearFamily::from_index(4).unwrap_err().to_string();
         assert!(e.contains("hull.estimate_nonlinear"), "{e}");
+    }
+
+    #[test]
+    fn the_audited_family_on_the_s175_as_computed_by_hand() {
+        // S-175: L 175 m, B 25.4 m, d 8.5 m, volume 21 222 m³, so C_B 0.561689, L/B 6.88976,
+        // d/B 0.334646, C_B B/L 0.0815252; by hand from the forms of docs/mmg.md §5b with
+        // m'_y = 0.15, e.g. Y'_vvv = -(0.185 x 6.88976 + 0.48) = -1.75461
+        let part = Particulars { length: 175.0, beam: 25.4, draft: 8.5, displacement: 21222.0 * 1025.0, rho: 1025.0, ..Particulars::default() };
+        let a = NonlinearFamily::Audited.nonlinear(&part, 0.15);
+        for (name, got, want) in [
+            ("X'_vr", a.x[1], -0.07429),
+            ("X'_vvvv", a.x[3], 0.0),
+            ("Y'_vvv", a.y[0], -1.75461),
+            ("Y'_vvr", a.y[1], -0.36805),
+            ("N'_vvv", a.n[0], -0.27243),
+            ("N'_vrr", a.n[2], 0.01269),
+        ] {
+            assert!((got - want).abs() < 6e-6, "{name}: {got:.6} vs {want} by hand");
+        }
+        // the terms it shares with the other families
+        let (ym, lee) = (nonlinear(&part, 0.15), NonlinearFamily::Lee1998.nonlinear(&part, 0.15));
+        assert_eq!((a.x[0], a.y[2], a.y[3], a.n[1], a.n[3]), (ym.x[0], ym.y[2], ym.y[3], ym.n[1], ym.n[3]));
+        assert_eq!((a.x[2], a.n[2]), (lee.x[2], lee.n[2]));
     }
 
     #[test]

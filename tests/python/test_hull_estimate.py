@@ -1,8 +1,8 @@
 """A hull from the particulars (hull.estimate = true, docs/mmg.md section 5) through fmpy.
 
 KVLCC2's preset (vessel.preset = 1, MMG hull) with every hull coefficient estimated from its
-particulars (Clarke et al. 1983 linear; nonlinear: the default hull.estimate_nonlinear = 2, Lee
-et al. 1998 with Yoshimura & Masumoto 2012's N'_vvr, N'_rrr) runs a 35 deg starboard turning circle, and so does a smaller full-form ship of which
+particulars (Clarke et al. 1983 linear; nonlinear: the default hull.estimate_nonlinear = 3, per term
+the regression nearest to KVLCC2's and KCS's captive values, docs/mmg.md section 5b) runs a 35 deg starboard turning circle, and so does a smaller full-form ship of which
 only the particulars are set. Checked: the values in use are readable as the calculated
 parameters effective.*, an explicit coefficient wins over its estimate, one log line per
 coefficient, and the tactical diameter (tracked inside the FMU, maneuver.tactical_diameter)
@@ -40,9 +40,9 @@ def test_kvlcc2_from_its_particulars_turns_like_its_captive_model_hull(new_sim):
     est_sim = new_sim("estimate")
     est = turn(est_sim, {})
     L = 320.0
-    # the regression's own value is in use, readable after initialization: Lee et al.'s Y'_vvv
-    cb, d_b, l_d = 312600.0 / (320.0 * 58.0 * 20.8), 20.8 / 58.0, 320.0 / 20.8
-    assert est_sim.get("effective.mmg.Y_vvv") == pytest.approx((-0.6469 * (1 - cb) * d_b + 0.0027) * l_d, rel=1e-3)
+    # the regression's own value is in use, readable after initialization: Yoshimura & Masumoto's
+    # Y'_vvv as the third transcription reads it (docs/mmg.md section 5b)
+    assert est_sim.get("effective.mmg.Y_vvv") == pytest.approx(-(0.185 * 320.0 / 58.0 + 0.48), rel=1e-3)
     assert est_sim.get("mmg.Y_vvv") == pytest.approx(-1.607)  # the parameter itself unchanged
     # IMO MSC.137(76) tactical diameter <= 5 L; and within 25 % of the captive-model hull's
     # (measured: docs/mmg.md section 5)
@@ -75,7 +75,7 @@ def test_only_the_particulars_set_gives_a_consistent_ship(new_sim):
     L, B, T, cb = 320.0, 58.0, 16.0, 0.78
     sim = new_sim("light")
     r = turn(sim, {"ship.draft": T, "ship.displacement": 1025.0 * cb * L * B * T})
-    # Lee et al.'s N'_vrr (the default family 2)
+    # Lee et al.'s N'_vrr (the default family 3 takes it)
     assert sim.get("effective.mmg.N_vrr") == pytest.approx((-0.0005 + 0.00594 * cb * T / B) * L / T, rel=1e-3)
     assert sim.get("effective.mmg.m_y") != sim.get("mmg.m_y")
     # plausible: IMO's tactical diameter <= 5 L, advance <= 4.5 L; and not a spin

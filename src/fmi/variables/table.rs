@@ -639,7 +639,7 @@ pub const VARIABLES: &[Var] = &[
     param_real!(15142, "mmg.l_R", params.mmg.l_r).unit("1").desc("Effective rudder position l'_R (1)"),
     param_real!(15143, "mmg.gamma_R_pos", params.mmg.gamma_pos).unit("1").desc("Flow straightening gamma_R for beta_R > 0 (1)"),
     param_real!(15144, "mmg.gamma_R_neg", params.mmg.gamma_neg).unit("1").desc("Flow straightening gamma_R for beta_R < 0 (1)"),
-    param_int!(15160, "hull.estimate_nonlinear", params.hull_estimate_nonlinear).min(0.0).max(2.0).desc("Regression of the nonlinear MMG derivatives X'_vv ... N'_rrr that hull.estimate uses: 0 = Yoshimura & Masumoto 2012 with Lee et al. 1998's X'_rr, 1 = Lee et al. 1998 (Yoshimura & Masumoto's where Lee's form is ambiguous), 2 = as 1 with Yoshimura & Masumoto's N'_vvr and N'_rrr (default: the closest on the out-of-sample S-175); docs/mmg.md sections 5, 5a"),
+    param_int!(15160, "hull.estimate_nonlinear", params.hull_estimate_nonlinear).min(0.0).max(3.0).desc("Regression of the nonlinear MMG derivatives X'_vv ... N'_rrr that hull.estimate uses: 0 = Yoshimura & Masumoto 2012 with Lee et al. 1998's X'_rr, 1 = Lee et al. 1998 (Yoshimura & Masumoto's where Lee's form is ambiguous), 2 = as 1 with Yoshimura & Masumoto's N'_vvr and N'_rrr, 3 = per term the published regression nearest to KVLCC2's and KCS's captive values (default; validated out of sample on the S-175); docs/mmg.md sections 5, 5a, 5b"),
     // ---- calculated parameters: the hull coefficients in use after hull.estimate (15800–15899) ----
     effective_real!(15800, "hull.C11", "1", hull.c11),
     effective_real!(15801, "hull.C12", "1", hull.c12),

@@ -139,7 +139,8 @@ pub struct Params {
     pub hull_estimate: bool,
     /// The regression of the estimate's nonlinear MMG derivatives (`mmg_regress::NonlinearFamily`):
     /// 0 = Yoshimura & Masumoto (2012), 1 = Lee et al. (1998), 2 = Lee et al. with Yoshimura &
-    /// Masumoto's N′_vvr, N′_rrr. Default 2 (decided on the S-175, docs/mmg.md §5a).
+    /// Masumoto's N′_vvr, N′_rrr, 3 = per term the regression nearest to KVLCC2's and KCS's
+    /// captive values. Default 3 (docs/mmg.md §5b).
     pub hull_estimate_nonlinear: i32,
     /// External hull (docs/model.md §13b): the FMU integrates no hull; the vessel's motion
     /// comes in (`Inputs::vessel`) and the actuators' forces go out. Default false.
@@ -183,7 +184,7 @@ impl Default for Params {
             mmg: super::super::hull_estimate::arcticaborg_mmg(),
             u_start: 0.0,
             hull_estimate: false,
-            hull_estimate_nonlinear: 2,
+            hull_estimate_nonlinear: 3,
             hull_external: false,
             velocity_frame: 0,
             init_steady: true,
