@@ -15,8 +15,8 @@ zigzag, side for paper (its thruster's side), turning, zigzag, thruster-turn
 and sway; K_TR where given and for paper; sets where
 not 2), and prints the path of every file it wrote. --json prints only one JSON object: the
 indicators (ship lengths and degrees; null where not applicable or not reached), "imo" (the
-MSC.137(76) criteria and verdicts), "published" (kvlcc2: the comparison with the published
-results) and "files" (the CSV and PNG files it wrote, as without --json).
+MSC.137(76) criteria and verdicts), "hull" (which hull the vessel's trials use, and why),
+"published" (kvlcc2: the comparison with the published results) and "files" (the CSV and PNG files it wrote, as without --json).
 paper runs at the main job's K_TR = 0.15 (scripts/run-maneuver's Fig. 7 run) unless --ktr is given,
 to T = 65 as the main job's continued run (its tactical diameter; D_C over 30 <= T <= 40).
 
@@ -43,6 +43,16 @@ JSON_KEYS = ("advance_L", "transfer_L", "tactical_diameter_L", "turning_diameter
              "overshoot2_deg", "head_reach_L", "lateral_deviation_L", "stop_time_s")
 MANEUVERS = ("paper", "turning", "zigzag", "crash-stop", "thruster-turn", "sway")
 VESSELS = {"example": 0, "kvlcc2": 1}
+# Which hull each vessel's trials use, and why (docs/mmg.md section 7a; scripts/turn_kinematics.py measures
+# the steady 35 deg turn's drift and pivot point of both hulls): printed by every report, "hull" in --json.
+HULLS = {
+    "example": ("paper hull (hull.model = 0, (P29)-(P34), hull.C66 calibrated to the paper's D_C = 4.0 L): the "
+                "model the paper publishes and the only one calibrated for this vessel; its turning kinematics are "
+                "not a real ship's (35 deg pod turn at v0: drift 29 deg, pivot point 0.60 L ahead of G, i.e. ahead "
+                "of the bow), so its turning lengths reproduce the paper, not a trial (docs/mmg.md section 7a)"),
+    "kvlcc2": ("MMG hull (hull.model = 1) with KVLCC2's captive-model coefficients (Yasukawa & Yoshimura 2015), "
+               "validated against MARIN's free-running tests (docs/mmg.md section 6.1)"),
+}
 # Runs of a vessel when --approach / --duration are not given (s): the turning circle, the zig-zag
 # and the crash stop start at their approach speed in the telegraph's steady operating point
 # (vessel.u_start with init.steady, no run-up), so a short straight run suffices (60 s, both
@@ -263,6 +273,7 @@ def report(trial, res, md, length, v0, fmu_ind, trk_ind, args) -> list[str]:
     lines = [f"{trial.title}: L = {length:.1f} m, v0 = {v0:.2f} m/s, start at t = {trial.t_start:.1f} s, "
              f"end t = {trial.stop:.1f} s (communication step {args.interval:g} s)",
              start_line(trial, res),
+             f"hull: {HULLS[args.vessel]}",
              "indicators (FMU, located inside the integrator step | from the sampled track):"]
     units = {"_L": "L", "_deg": "deg", "_s": "s"}
     for k in JSON_KEYS:
@@ -358,6 +369,7 @@ def json_object(trial, fmu_ind, length, v0, args, files) -> dict:
     import standard_trials as st
 
     out = applicable(trial, fmu_ind)
+    out["hull"] = HULLS[args.vessel]
     out["imo"] = st.imo_verdicts(fmu_ind, trial.name, trial.info.get("angle_deg"), length, v0)
     if args.vessel == "kvlcc2":
         import kvlcc2_published

@@ -144,7 +144,9 @@ def test_json_prints_the_agreed_keys_the_imo_verdicts_and_the_files_it_wrote(fmu
                          "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)])
     assert rc == 0
     d = json.loads(capsys.readouterr().out)
-    assert list(d) == JSON_KEYS + ["imo", "files"]
+    assert list(d) == JSON_KEYS + ["hull", "imo", "files"]
+    # which hull the example vessel's trials use, and why (docs/mmg.md section 7a)
+    assert d["hull"] == run_trial.HULLS["example"] and d["hull"].startswith("paper hull (hull.model = 0")
     assert d["overshoot1_deg"] > 0 and d["advance_L"] is None and d["stop_time_s"] is None
     # the 10/10 criteria, informative for the 65.1 m vessel, with the verdict of each
     assert d["imo"]["in_scope"] is False
