@@ -18,8 +18,9 @@
 //!   ideal-fluid part m′_x added (the MMG's (m + m_x) u r is on the left of (Y4)); R′_0 =
 //!   F_b/(½ρLd v0²); the nonlinear derivatives X′_vv … N′_rrr from the family that
 //!   `hull.estimate_nonlinear` selects (`mmg_regress::NonlinearFamily`): Yoshimura & Masumoto
-//!   (2012) with X′_rr from Lee et al. (1998) (0), Lee et al. (1998) (1), or Lee et al.
-//!   with Yoshimura & Masumoto's N′_vvr, N′_rrr (2, default: the closest on the S-175).
+//!   (2012) with X′_rr from Lee et al. (1998) (0), Lee et al. (1998) (1), Lee et al.
+//!   with Yoshimura & Masumoto's N′_vvr, N′_rrr (2), or per term the published form nearest to
+//!   KVLCC2's and KCS's captive values (3, the default, docs/mmg.md §5b).
 //!
 //! Ranges, per formula family ([`FAMILIES`]): each family is checked on the particulars its
 //! formulas use — Clarke et al. on C_B, L/B, B/T; Yoshimura & Masumoto on C_B and L/B (their
@@ -30,9 +31,10 @@
 //! family estimated (the others the hull's published coefficients) turns (35°) with advance and
 //! tactical diameter within 25 % of its published-coefficient hull — Clarke et al. on KVLCC2,
 //! KCS and S-175, Yoshimura & Masumoto with Lee et al. on KVLCC2 only (on KCS and S-175 their
-//! tactical diameter is 63 % and 70 % short), family 2 on KVLCC2 and KCS. Bounds are the hulls' values rounded outward to 0.01. Söding's surge added
+//! tactical diameter is 63 % and 70 % short), family 2 on KVLCC2 and KCS, family 3 on KVLCC2,
+//! KCS and S-175. Bounds are the hulls' values rounded outward to 0.01. Söding's surge added
 //! mass, the cross-flow C_D and R′_0 (the paper's force base, not a regression) are not checked.
-//! Families 1 and 2 have one entry each (`LEE_1998`, `LEE_1998_YAW_YOSHIMURA`); only the entries
+//! Families 1, 2 and 3 have one entry each (`LEE_1998`, `LEE_1998_YAW_YOSHIMURA`, `AUDITED`); only the entries
 //! of the family in use are checked. A particular outside a family's range gives one warning per family that the FMI layer logs
 //! (category logStatusWarning); the estimate is still applied.
 //!

@@ -36,9 +36,8 @@ pub enum NonlinearFamily {
     /// 1: Lee et al. (1998), Yoshimura & Masumoto's where Lee's form is not unambiguous.
     Lee1998,
     /// 2: as 1 with Yoshimura & Masumoto's N′_vvr and N′_rrr: Lee's, as transcribed, are 10 ×
-    /// and 32 × KCS's captive values (docs/mmg.md §5a; chosen on KVLCC2 and KCS). The default:
-    /// on the S-175, not used in the choice, the closest of the three (tactical diameter −39 %
-    /// against −69 % for 0, docs/mmg.md §5a).
+    /// and 32 × KCS's captive values (docs/mmg.md §5a; chosen on KVLCC2 and KCS). The default
+    /// until the audit of docs/mmg.md §5b (on the S-175 tactical diameter −39 %).
     Lee1998YawYoshimura,
     /// 3 (the default): term by term the published regression nearest to KVLCC2's and KCS's
     /// captive values (docs/mmg.md §5b): [`audited`].
