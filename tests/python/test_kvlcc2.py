@@ -157,7 +157,8 @@ def test_run_trial_prints_the_kvlcc2_indicators_as_json(fmu_path, tmp_path):
                           "--json", "--no-plots", "--out", str(tmp_path), "--fmu", str(fmu_path)],
                          capture_output=True, text=True, check=True, cwd=str(tmp_path)).stdout
     r = json.loads(out)
-    assert list(r) == list(run_trial.JSON_KEYS) + ["imo", "published", "files"]
+    assert list(r) == list(run_trial.JSON_KEYS) + ["hull", "imo", "published", "files"]
+    assert r["hull"] == run_trial.HULLS["kvlcc2"] and "captive-model" in r["hull"]
     assert math.isfinite(r["overshoot2_deg"]) and r["advance_L"] is None
     assert r["imo"]["in_scope"] is True
     assert [(c["criterion"], c["value"]) for c in r["imo"]["criteria"]] == [
