@@ -2,7 +2,7 @@
 validation on the S-175 through `scripts/validate-estimate --json` (issue 17, item 1).
 
 * The FMU's nonlinear derivatives with family 3 are, on every published hull, the formulas that
-  scripts/estimate_audit.py chose (an independent Python evaluation of the same published forms).
+  electricship.estimate_audit chose (an independent Python evaluation of the same published forms).
 * The choice is out of sample: it does not move when the S-175's captive values change.
 * The issue's target, fixed there and not widened: from the particulars alone the S-175's 35 deg
   turn advance and tactical diameter within 15 % of its captive-coefficient hull's, its 10/10
@@ -18,12 +18,10 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, package_env
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import estimate_audit  # noqa: E402
-import published_hulls  # noqa: E402
-import validate_estimate as ve  # noqa: E402
+from electricship import estimate_audit, published_hulls
+from electricship import validate_estimate as ve
 
 TARGET_REL_PCT = 15.0  # issue 17: advance and tactical diameter
 TARGET_DEG = 3.0  # issue 17: 10/10 first and second overshoots
@@ -35,9 +33,11 @@ S175_MISSES = {
 
 @pytest.fixture(scope="module")
 def validation(fmu_path):
-    """`scripts/validate_estimate.py --json` as a user runs it (the FMU given): stdout must be one JSON object."""
-    out = subprocess.run([sys.executable, str(ROOT / "scripts" / "validate_estimate.py"), "--json", "--fmu", str(fmu_path),
-                          "--hull", "kvlcc2", "kcs", "s175"], capture_output=True, text=True, check=True, cwd=ROOT)
+    """`scripts/validate-estimate --json` as its entry point runs it (python -m electricship.validate_estimate, the
+    FMU given): stdout must be one JSON object."""
+    out = subprocess.run([sys.executable, "-m", "electricship.validate_estimate", "--json", "--fmu", str(fmu_path),
+                          "--hull", "kvlcc2", "kcs", "s175"], capture_output=True, text=True, check=True, cwd=ROOT,
+                         env=package_env())
     return json.loads(out.stdout)
 
 

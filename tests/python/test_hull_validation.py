@@ -1,6 +1,6 @@
 """hull.estimate held to published hulls (docs/mmg.md section 5a, scripts/validate-estimate).
 
-For KVLCC2, KCS, Seiun Maru and the S-175 (scripts/published_hulls.py, with their sources) the
+For KVLCC2, KCS, Seiun Maru and the S-175 (scripts/electricship/published_hulls.py, with their sources) the
 FMU's MMG hull runs once with the published coefficients and once with only the particulars and
 hull.estimate = true, the ship's own rudder, screw and drive in both. The tolerances were fixed
 BEFORE the hulls other than KVLCC2 were run, and are not widened:
@@ -18,7 +18,7 @@ al. 1998 as transcribed (1) misses on every hull; Lee et al. with Yoshimura & Ma
 and N'_rrr (2) meets both tolerances on KVLCC2, KCS and Seiun Maru, where its two yaw terms were
 chosen (KVLCC2, KCS); on the S-175, not used in that choice, both 0 and 2 miss the turn. Family 3
 (the FMU's default, docs/mmg.md section 5b) takes per term the published regression nearest to
-KVLCC2's and KCS's captive values (scripts/estimate_audit.py); the S-175 validates it.
+KVLCC2's and KCS's captive values (electricship.estimate_audit); the S-175 validates it.
 
 The same runs with one family estimated and the other kept at the published values (--keep) tell
 which family misses; the spans the FMU warns outside (hull_estimate::FAMILIES) are the boxes of the
@@ -27,15 +27,13 @@ FMU's warnings agree with that for every hull.
 """
 from __future__ import annotations
 
-import sys
 
 import pytest
 
-from conftest import ROOT, WARNING, LogRecorder
+from conftest import WARNING, LogRecorder
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import published_hulls  # noqa: E402
-import validate_estimate as ve  # noqa: E402
+from electricship import published_hulls  # noqa: E402
+from electricship import validate_estimate as ve  # noqa: E402
 
 TURN_REL = 0.25  # fixed before the runs (module doc)
 OVERSHOOT1_DEG = 5.0  # fixed before the runs (module doc)

@@ -1,4 +1,4 @@
-"""The steady 35 deg turn's kinematics (scripts/turn_kinematics.py, docs/mmg.md section 7a; issue 17
+"""The steady 35 deg turn's kinematics (electricship.turn_kinematics, docs/mmg.md section 7a; issue 17
 item 3): drift angle and pivot point from the FMU's own steady-turn outputs ship.u, ship.v, ship.r.
 
 * Settled: the turning diameter of the kinematics, 2 U/r, equals the FMU's own circle fit of the
@@ -12,14 +12,9 @@ item 3): drift angle and pivot point from the FMU's own steady-turn outputs ship
 """
 from __future__ import annotations
 
-import sys
-
 import pytest
 
-from conftest import ROOT
-
-sys.path.insert(0, str(ROOT / "scripts"))
-import turn_kinematics as tk  # noqa: E402
+from electricship import turn_kinematics as tk
 
 
 @pytest.fixture(scope="module")
