@@ -27,7 +27,7 @@ TARGET_REL_PCT = 15.0  # issue 17: advance and tactical diameter
 TARGET_DEG = 3.0  # issue 17: 10/10 first and second overshoots
 S175_MISSES = {
     "tactical_diameter_L": "measured: the S-175's tactical diameter from its particulars 3.00 L against 3.91 L with its "
-                           "captive coefficients (-23.5 %); no single term carries it (docs/mmg.md section 5b)",
+                           "captive coefficients (-23.5 %): its nonlinear yaw damping in the drifting turn is too weak (N'_vvr -0.634 against -0.873, N'_vvv -0.272 against +0.031; docs/mmg.md section 5b)",
 }
 
 
