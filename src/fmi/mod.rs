@@ -36,6 +36,7 @@ pub mod state;
 pub mod types;
 pub mod osp;
 pub mod variables;
+pub mod vessel_file;
 pub mod xml;
 
 pub use export::*;

@@ -51,7 +51,7 @@ macro_rules! param_int {
 macro_rules! param_real_scaled {
     ($vr:literal, $name:literal, $($path:tt).+, $factor:expr) => {
         Var::new($vr, $name,
-            Access::Real { get: |d| d.$($path).+ * $factor, set: Some(|d, v| d.$($path).+ = v / $factor) },
+            Access::Real { get: |d| d.$($path).+ * $factor, set: Some(|d, v| d.$($path).+ = units::unscaled(v, $factor)) },
             Causality::Parameter, Variability::Fixed, Some(Initial::Exact))
     };
 }

@@ -78,3 +78,35 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "var", base: base(1, 2, -3, 0, 0), display: &[DisplayUnit { name: "kvar", factor: 1e-3 }] },
 ];
 
+
+/// The model's field behind a scaled parameter (FMU value `v` = field × `factor`): of `v /
+/// factor` and its two neighbouring doubles, those whose product with `factor` gives back `v`
+/// exactly, the one with the shortest decimal form; so that writing a parameter the value the
+/// FMU reports (its start value, a vessel file's entry) leaves a field typed as a round number
+/// unchanged (247.5 rpm is read as 25.918… rad/s, and 25.918… / factor is 247.49999999999997,
+/// whose product with the factor is the same 25.918…).
+pub(super) fn unscaled(v: f64, factor: f64) -> f64 {
+    let x = v / factor;
+    [x, x.next_down(), x.next_up()]
+        .into_iter()
+        .filter(|c| c * factor == v)
+        .min_by_key(|c| c.to_string().len())
+        .unwrap_or(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::RPM_TO_RAD_PER_S;
+
+    #[test]
+    fn a_scaled_value_read_and_written_back_is_unchanged() {
+        // 247.5 rpm (the example vessel's propulsion motor): the plain quotient is 1 ulp off
+        let rpm = 247.5;
+        assert_ne!(rpm * RPM_TO_RAD_PER_S / RPM_TO_RAD_PER_S, rpm);
+        assert_eq!(unscaled(rpm * RPM_TO_RAD_PER_S, RPM_TO_RAD_PER_S), rpm);
+        for rpm in [1000.0, 104.7, 247.49999999999997, 0.1, 3.0e4] {
+            assert_eq!(unscaled(rpm * RPM_TO_RAD_PER_S, RPM_TO_RAD_PER_S) * RPM_TO_RAD_PER_S, rpm * RPM_TO_RAD_PER_S);
+        }
+    }
+}
