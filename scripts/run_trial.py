@@ -63,9 +63,11 @@ def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="scripts/run-trial", description=__doc__.split("\n\n")[0],
                                  epilog=__doc__.split("\n\n", 1)[1], formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--maneuver", required=True, choices=MANEUVERS, help="the trial to run (required)")
-    ap.add_argument("--vessel", choices=tuple(VESSELS), default="example",
+    ap.add_argument("--vessel", default="example", metavar="{example,kvlcc2,FILE}",
                     help="vessel.preset start value (example = 0: pods; kvlcc2 = 1: KVLCC2, MMG hull, steers by "
-                         "its rudder, turning and zigzag only); kvlcc2 needs an FMU that declares vessel.preset "
+                         "its rudder, turning and zigzag only); kvlcc2 needs an FMU that declares vessel.preset; "
+                         "or a vessel file (FILE.ssv, docs/vessel-file.md: every parameter of your ship, validated "
+                         "on load), whose name (the file's stem) names the output files "
                          "(default: example, the FMU's own particulars)")
     ap.add_argument("--alpha", type=float, default=None,
                     help="approach telegraph: converter frequency set-point of both drives, per unit (default 1.0 = "
@@ -144,10 +146,52 @@ def particulars(fmu: str, starts: dict) -> tuple[float, float, float, bool]:
     return float(r["ship.L"][0]), float(r["ship.v0"][0]), float(r["bowThruster.pd_max"][0]), by_rudder
 
 
+def vessel_of(args) -> tuple[str, str, dict]:
+    """(label, kind, start values) of --vessel: a preset's name (its vessel.preset) or a vessel
+    file (its stem, the preset it is based on, every value of the file; scripts/vessel_file.py
+    validates it and stops with its problems). kind, "example" or "kvlcc2" (a file based on
+    another preset: "example"), chooses the runs' defaults (VESSEL_RUNS) and the maneuvers."""
+    if args.vessel in VESSELS:
+        return args.vessel, args.vessel, {"vessel.preset": VESSELS[args.vessel]}
+    key = (os.path.abspath(args.vessel), os.path.abspath(args.fmu))
+    if key not in _VESSELS:
+        _VESSELS[key] = _vessel_file(args)
+    return _VESSELS[key]
+
+
+_VESSELS: dict = {}  # (file, FMU) -> vessel_of's answer: the file is read and checked once
+
+
+def _vessel_file(args) -> tuple[str, str, dict]:
+    import vessel_file
+
+    if not os.path.isfile(args.vessel):
+        raise SystemExit(f"scripts/run-trial: --vessel {args.vessel}: neither {' nor '.join(VESSELS)} nor a vessel file")
+    try:
+        v = vessel_file.load(args.vessel, args.fmu)
+    except vessel_file.VesselFileError as exc:
+        raise SystemExit(f"scripts/run-trial: --vessel {exc}") from None
+    kind = {p: n for n, p in VESSELS.items()}.get(v.preset, "example")
+    return v.name, kind, v.values
+
+
+def published_vessel(args) -> bool:
+    """KVLCC2's published comparison applies: --vessel kvlcc2 or the shipped vessels/kvlcc2.ssv's
+    values (a file edited from it is another ship)."""
+    label, kind, values = vessel_of(args)
+    if kind != "kvlcc2":
+        return False
+    if args.vessel in VESSELS:
+        return True
+    import vessel_file
+
+    return values == vessel_file.load(vessel_file.shipped("kvlcc2"), args.fmu).values
+
+
 def vessel_defaults(args) -> tuple[float, float | None]:
     """--approach and --duration (s) when not given: the vessel's (VESSEL_RUNS), else the
     example vessel's (approach APPROACH_S, the maneuver's own duration)."""
-    runs = VESSEL_RUNS.get(args.vessel, {})
+    runs = VESSEL_RUNS.get(vessel_of(args)[1], {})
     approach = args.approach if args.approach is not None else runs.get("approach", APPROACH_S)
     duration = args.duration if args.duration is not None else runs.get(args.maneuver)
     return approach, duration
@@ -162,13 +206,14 @@ def run(args):
 
     md = fmpy.read_model_description(args.fmu)
     names = {v.name for v in md.modelVariables}
+    label, kind, vessel = vessel_of(args)
     if args.vessel != "example" and "vessel.preset" not in names:
         raise SystemExit(f"scripts/run-trial: --vessel {args.vessel} needs the parameter vessel.preset, which "
                          f"{os.path.relpath(args.fmu)} does not declare (this FMU has only the example vessel)")
-    if args.vessel != "example" and args.maneuver not in VESSEL_RUNS[args.vessel]:
+    if kind != "example" and args.maneuver not in VESSEL_RUNS[kind]:
         raise SystemExit(f"scripts/run-trial: --vessel {args.vessel} runs turning and zigzag only (it has no tunnel "
                          f"thrusters and its MMG propeller is first-quadrant), not {args.maneuver}")
-    vessel = {"vessel.preset": VESSELS[args.vessel]} if "vessel.preset" in names else {}
+    vessel = vessel if "vessel.preset" in names else {}
     length, v0, pd_max, by_rudder = particulars(args.fmu, vessel)
     approach, duration = vessel_defaults(args)
     if args.maneuver == "paper" and duration is None:
@@ -178,7 +223,8 @@ def run(args):
     trial = st.build(args.maneuver, length=length, v0=v0, pd_max=pd_max, angle_deg=args.angle, side=args.side,
                      alpha=args.alpha, approach_s=approach, duration_s=duration, k_tr=k_tr_of(args),
                      n_online=args.n_online, steer="rudder" if by_rudder else "pods")
-    trial.starts.update(vessel)
+    # the vessel's values first (vessel.preset leading), the trial's own settings win
+    trial.starts = {**vessel, **trial.starts} if args.vessel not in VESSELS else {**trial.starts, **vessel}
     outputs = SHIP + MAN + [n for n in scenarios.ELECTRICAL + MORE if n in names]
     res = fmpy.simulate_fmu(args.fmu, start_time=0.0, stop_time=trial.stop, step_size=args.interval,
                             output_interval=args.interval, start_values=trial.starts, input=trial.table,
@@ -195,7 +241,7 @@ def k_tr_of(args) -> float | None:
 
 def run_name(args) -> str:
     """The files' stem: trial_<vessel>_<maneuver>[_<angle>_<side>][_ktr<k>][_sets<n>][_alpha<a>]."""
-    parts = ["trial", args.vessel, args.maneuver]
+    parts = ["trial", vessel_of(args)[0], args.maneuver]
     if args.maneuver in DEFAULT_ANGLE:
         parts.append(f"{args.angle if args.angle is not None else DEFAULT_ANGLE[args.maneuver]:g}")
     if args.maneuver in SIDED:
@@ -286,7 +332,7 @@ def report(trial, res, md, length, v0, fmu_ind, trk_ind, args) -> list[str]:
         lines += crash_lines(res, md, trial)
     angle = trial.info.get("angle_deg")
     lines += st.imo_lines(fmu_ind, trial.name, angle, length, v0)
-    if args.vessel == "kvlcc2":
+    if published_vessel(args):
         import kvlcc2_published
 
         lines += kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)
@@ -359,7 +405,7 @@ def json_object(trial, fmu_ind, length, v0, args, files) -> dict:
 
     out = applicable(trial, fmu_ind)
     out["imo"] = st.imo_verdicts(fmu_ind, trial.name, trial.info.get("angle_deg"), length, v0)
-    if args.vessel == "kvlcc2":
+    if published_vessel(args):
         import kvlcc2_published
 
         out["published"] = [ln.strip() for ln in kvlcc2_published.report_lines(trial.name, args.angle, args.side, fmu_ind)]

@@ -95,7 +95,7 @@ pub fn ssv(s: &Shipped) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     out.push_str(&format!(
         "<!-- ElectricShip vessel file (docs/vessel-file.md): {}.\n     \
-         Written by `cargo run --bin write-vessel-files` from vessel.preset = {}; tests/vessel_files.rs checks it is not stale.\n     \
+         Written by the crate's program write-vessel-files from vessel.preset = {}; tests/vessel_files.rs checks it is not stale.\n     \
          For your own ship copy this file, rename it and edit the values: every entry is an FMU parameter by its\n     \
          modelDescription name, in the unit given (SI); scripts/vessel_file.py validates it. -->\n",
         escape(s.title),
@@ -111,7 +111,7 @@ pub fn ssv(s: &Shipped) -> String {
     for v in vessel_parameters() {
         let g = v.name.split(['.', '[']).next().unwrap_or(v.name);
         if g != group {
-            out.push_str(&format!("    <!-- {g} -->\n"));
+            out.push_str(&format!("    <!-- {} -->\n", g.replace("--", "- -")));
             group = g;
         }
         out.push_str(&format!(
@@ -138,6 +138,18 @@ mod tests {
         assert!(names.contains(&"ship.L") && names.contains(&"mmg.X_vv"), "{names:?}");
         assert!(!names.iter().any(|n| n.starts_with("solver.")));
         assert_eq!(names.iter().filter(|n| **n == PRESET).count(), 1);
+    }
+
+    #[test]
+    fn no_comment_holds_a_double_hyphen() {
+        // XML forbids "--" inside a comment: strict parsers (expat) refuse the file
+        for s in SHIPPED {
+            let text = ssv(s);
+            for part in text.split("<!--").skip(1) {
+                let comment = part.split("-->").next().unwrap_or("");
+                assert!(!comment.contains("--"), "{}: {comment}", s.file);
+            }
+        }
     }
 
     #[test]
