@@ -4,7 +4,8 @@ the two SSP masters: OSP libcosim (libcosimpy) and Ecos (ecospy).
 
 The package holds SystemStructure.ssd (the example vessel, parameter set ExampleVessel.ssv) and
 KTR025.ssd (the same ship with a bow thruster of power share K_TR = 0.25, KTR025.ssv) and
-KVLCC2.ssd (the KVLCC2 tanker: KVLCC2.ssv sets vessel.preset = 1 and nothing else). Both masters
+KVLCC2.ssd (the KVLCC2 tanker: KVLCC2.ssv is the vessel file vessels/kvlcc2.ssv, vessel.preset = 1
+and every parameter at the preset's value). Both masters
 run each configuration for 20 s in steps of 0.5 s and print the end state: the example vessel
 with the pods at alpha = 0.3 and the bow thruster started at full pitch (gamma = 1, P/D = 1);
 KVLCC2 at full telegraph (both circuits alpha = 1) with the rudder at 35 deg starboard from t = 0: it

@@ -8,10 +8,11 @@ the verdict: carried within the limits and the closest limit, or which limit was
 and draws the paper's Fig. 6 (tracks) and Fig. 7 (mode indicators at K_TR = 0.15) as PNG files in out/
 (fig6_tracks.png, fig7_mode_indicators.png). A run off the defaults names its files by what differs,
 so that it never overwrites the main job's: --n-online 1 adds _sets1, --interval 0.1 _dt0.1,
---stop-T 50 _T50 (out/maneuver_KTR_0.15_sets1.csv, out/fig6_tracks_sets1.png ...); every path
+--stop-T 50 _T50 (out/maneuver_KTR_0.15_sets1.csv, out/fig6_tracks_sets1.png ...), --vessel FILE
+the file's name first (--vessel myship.ssv: out/maneuver_KTR_0.15_myship.csv); every path
 written is printed.
 
-Usage: scripts/run-maneuver [--ktr 0.05 0.10 ...] [--n-online 1|2] [--interval S] [--stop-T T] [--out DIR] [--fmu PATH] [--no-plots]
+Usage: scripts/run-maneuver [--vessel FILE] [--ktr 0.05 0.10 ...] [--n-online 1|2] [--interval S] [--stop-T T] [--out DIR] [--fmu PATH] [--no-plots]
 """
 from __future__ import annotations
 
@@ -39,6 +40,9 @@ def parser() -> argparse.ArgumentParser:
                     help="where 180° of heading change comes after the paper's T = 40, continue the run to this "
                          "relative time for the tactical diameter (40: do not)")
     ap.add_argument("--no-plots", action="store_true", help="skip Fig. 6 and Fig. 7")
+    ap.add_argument("--vessel", metavar="FILE", default=None,
+                    help="a vessel file (.ssv, docs/vessel-file.md): the paper's maneuver of that ship, its name (the "
+                         "file's stem) in the files' names (default: the example vessel, the FMU's start values)")
     return ap
 
 
@@ -77,17 +81,17 @@ def start_value(md, name: str) -> float:
 def run(fmu: str, k_tr: float, extra: dict | None = None, output_interval: float = 0.5, n_online: int = 2,
         stop_T: float = trials.T_END):
     """Runs the paper's maneuver at one K_TR with `n_online` sets on the bus to relative time `stop_T`
-    (the inputs held after T = 40); returns (result, length, v0)."""
+    (the inputs held after T = 40); `extra`: more start values (a vessel file's: its ship.L, ship.v0 and
+    bowThruster.pd_max then time the maneuver); returns (result, length, v0)."""
     import fmpy
 
     md = fmpy.read_model_description(fmu)
-    length = start_value(md, "ship.L")
-    v0 = start_value(md, "ship.v0")
-    pd_max = start_value(md, "bowThruster.pd_max")
+    extra = extra or {}
+    length, v0, pd_max = (float(extra.get(n, start_value(md, n))) for n in ("ship.L", "ship.v0", "bowThruster.pd_max"))
     table = trials.paper_maneuver_table(length, v0, pd_max)
     table["plant.n_online"] = n_online
-    starts = {"plant.K_TR": k_tr}
-    starts.update(extra or {})
+    starts = dict(extra)
+    starts["plant.K_TR"] = k_tr
     stop = stop_T * length / v0
     table[-1]["time"] = max(float(table[-1]["time"]), stop)
     res = trials.simulate(fmu, table, starts, OUTPUTS, stop, output_interval)
@@ -97,9 +101,23 @@ def run(fmu: str, k_tr: float, extra: dict | None = None, output_interval: float
 def run_tag(args) -> str:
     """The files' suffix of a run off the defaults ("" for the main job): _sets<n>, _dt<s>, _T<T>."""
     d = {a.dest: a.default for a in parser()._actions}
-    tag = f"_sets{args.n_online}" if args.n_online != d["n_online"] else ""
+    tag = f"_{os.path.splitext(os.path.basename(args.vessel))[0]}" if args.vessel else ""
+    tag += f"_sets{args.n_online}" if args.n_online != d["n_online"] else ""
     tag += f"_dt{args.interval:g}" if args.interval != d["interval"] else ""
     return tag + (f"_T{args.stop_T:g}" if args.stop_T != d["stop_T"] else "")
+
+
+def load_vessel(args) -> dict:
+    """The start values of --vessel FILE (scripts/vessel_file.py validates it: the run stops with
+    every problem named), {} for the example vessel."""
+    if not args.vessel:
+        return {}
+    import vessel_file
+
+    try:
+        return vessel_file.load(args.vessel, args.fmu).values
+    except vessel_file.VesselFileError as exc:
+        raise SystemExit(f"scripts/run-maneuver: --vessel {exc}") from None
 
 
 def written(path: str) -> str:
@@ -114,11 +132,13 @@ def main(argv=None) -> int:
 
     os.makedirs(args.out, exist_ok=True)
     md = fmpy.read_model_description(args.fmu)
+    vessel = load_vessel(args)
     sv = figures.start_values(md)
+    sv.update({k: float(x) for k, x in vessel.items()})
     runs, tracks, rows = [], [], []
     for k_tr in args.ktr:
         t0 = time.perf_counter()
-        res, length, v0 = run(args.fmu, k_tr, output_interval=args.interval, n_online=args.n_online)
+        res, length, v0 = run(args.fmu, k_tr, vessel, output_interval=args.interval, n_online=args.n_online)
         wall = time.perf_counter() - t0
         csv_path = os.path.join(args.out, f"maneuver_KTR_{k_tr:.2f}{tag}.csv")
         shown = written(csv_path)
@@ -132,7 +152,8 @@ def main(argv=None) -> int:
             # 180 deg not reached by T = 40: the same maneuver, continued (inputs held), for the
             # tactical diameter, and for advance and transfer where 90 deg too came after T = 40;
             # D_C stays the paper's run's (its fit window ends at T = 40)
-            track, _, _ = run(args.fmu, k_tr, output_interval=args.interval, n_online=args.n_online, stop_T=args.stop_T)
+            track, _, _ = run(args.fmu, k_tr, vessel, output_interval=args.interval, n_online=args.n_online,
+                              stop_T=args.stop_T)
             ext = trials.indicators(track["time"], track["ship.x"], track["ship.y"], track["ship.psi"], length, v0)
             rel.tactical_diameter = ext.tactical_diameter / length
             if not np.isfinite(rel.advance):
@@ -157,7 +178,7 @@ def main(argv=None) -> int:
     print(f"Electrical report (docs/model.md §15, §16b), {args.n_online} generator set(s) on the bus, T = 0 ... 40; "
           "extremes tracked inside the FMU at every step (independent of --interval)")
     for k_tr, res in runs:
-        for line in scenarios.electrical_report(res, md, {"plant.K_TR": k_tr}, f"K_TR = {k_tr:.2f}"):
+        for line in scenarios.electrical_report(res, md, {**vessel, "plant.K_TR": k_tr}, f"K_TR = {k_tr:.2f}"):
             print(line)
     if args.no_plots:
         return 0
@@ -166,10 +187,10 @@ def main(argv=None) -> int:
     drawn = figures.figure6(tracks, sv, f6)
     print(f"Fig. 6 (K_TR = {', '.join(f'{k:.2f}' for k in drawn)}) -> {shown}")
     if any(abs(k - figures.FIG7_KTR) < 1e-9 for k in args.ktr):
-        res7, _, _ = run(args.fmu, figures.FIG7_KTR, output_interval=figures.FIG7_INTERVAL, n_online=args.n_online)
+        res7, _, _ = run(args.fmu, figures.FIG7_KTR, vessel, output_interval=figures.FIG7_INTERVAL, n_online=args.n_online)
         f7 = os.path.join(args.out, f"fig7_mode_indicators{tag}.png")
         shown = written(f7)
-        limits = scenarios.settings(md, {"plant.K_TR": figures.FIG7_KTR})
+        limits = scenarios.settings(md, {**vessel, "plant.K_TR": figures.FIG7_KTR})
         figures.figure7(res7, sv, limits, figures.FIG7_KTR, args.n_online, f7)
         print(f"Fig. 7 (K_TR = {figures.FIG7_KTR:.2f}, its own run sampled every {figures.FIG7_INTERVAL} s) -> "
               f"{shown}")

@@ -35,7 +35,7 @@ def instance(fmu: str) -> list:
     return entry
 
 
-def run_point(fmu: str, point: dict) -> dict:
+def run_point(fmu: str, point: dict, vessel: dict | None = None) -> dict:
     """The paper's maneuver at `point` ({axis: value}) started under way: both telegraphs at
     `alpha` (default 0.3) and `n_online` sets (default 2) from t = 0 in the telegraph's steady
     operating point (vessel.u_start = alpha v0, the steady start's first guess, init.steady:
@@ -43,26 +43,29 @@ def run_point(fmu: str, point: dict) -> dict:
     +PD_max, to T = 40. A point that sets `vessel.u_start` itself keeps it (0: from rest, the
     run-up's figures as before the steady start); alpha = 0 starts from rest. Returns the point with the FMU's indicators (D_C and the tactical
     diameter in ship lengths, the quality.* margins) and `instance_runs`, how many runs this
-    process's instance has made (1 = a new instance)."""
+    process's instance has made (1 = a new instance). `vessel`: a vessel file's values
+    (scripts/vessel_file.py), written first (vessel.preset leading), the point's over them; its
+    ship.L and ship.v0 time the maneuver."""
     entry = instance(fmu)
     ship = entry[0]
     ship.reset()
     entry[1] += 1
     alpha = float(point.get("alpha", 0.3))
-    values = {k: v for k, v in point.items() if k not in PSEUDO}
+    values = dict(vessel or {})
+    values.update({k: v for k, v in point.items() if k not in PSEUDO})
     values["plant.n_online"] = int(point.get("n_online", 2))
     values["propulsion[1].alpha_set"] = values["propulsion[2].alpha_set"] = alpha
     row = dict(point)
     row["instance_runs"] = entry[1]
     try:
-        length, v0 = ship.start("ship.L"), ship.start("ship.v0")
-        if alpha > 0.0:
-            values.setdefault("vessel.u_start", alpha * v0)
+        length, v0 = (float((vessel or {}).get(n, ship.start(n))) for n in ("ship.L", "ship.v0"))
+        if alpha > 0.0 and "vessel.u_start" not in point:  # a vessel file's u_start is no point's setting
+            values["vessel.u_start"] = alpha * v0
         ship.initialize(values)
         t15, t40 = T_THRUSTER * length / v0, T_END * length / v0
         ship.step(t15)
         ship.set("bowThruster.gamma_set", 1.0)
-        ship.set("bowThruster.pitch_set", ship.start("bowThruster.pd_max"))
+        ship.set("bowThruster.pitch_set", float((vessel or {}).get("bowThruster.pd_max", ship.start("bowThruster.pd_max"))))
         ship.set("maneuver.start", True)
         psi0 = ship.get("ship.psi")
         ship.step(t40 - t15)
@@ -94,7 +97,7 @@ def not_reached(ship, length: float, psi0: float) -> dict:
     return out
 
 
-def run_shipped_point(shipped: str, point: dict) -> dict:
+def run_shipped_point(shipped: str, point: dict, vessel: dict | None = None) -> dict:
     """run_point on a Dask worker, on the FMU that scripts/sweep shipped to it through Dask
     (an UploadFile worker plugin writes it into the worker's local directory as `shipped`):
     the worker opens no path of the submitting machine. The process's one instance serves one
@@ -106,4 +109,4 @@ def run_shipped_point(shipped: str, point: dict) -> dict:
         raise RuntimeError(f"scripts/sweep: worker {worker.address} runs {worker.state.nthreads} threads; the sweep "
                            "keeps one FMU instance per process: start it with `dask worker --nthreads 1` "
                            "(and --nworkers N for N processes)")
-    return run_point(os.path.join(worker.local_directory, shipped), point)
+    return run_point(os.path.join(worker.local_directory, shipped), point, vessel)

@@ -222,10 +222,11 @@ def read(path: str, variables: dict[str, Variable], complete: bool = True) -> Ve
     except OSError as exc:
         raise VesselFileError(path, [f"{path}: cannot be read: {exc.strerror}"]) from None
     root, entries, units, problems = _parse(path, text)
-    malformed = bool(problems)
-    if not problems and root.get("_tag") != (SSV_NS, "ParameterSet"):
+    if problems:  # not well-formed: the entries read so far say nothing
+        raise VesselFileError(path, problems)
+    if root.get("_tag") != (SSV_NS, "ParameterSet"):
         ns, local = root.get("_tag", ("", "?"))
-        problems.append(f"{path}:1: the root element is {{{ns}}}{local}, not an SSP 1.0 <ssv:ParameterSet>")
+        raise VesselFileError(path, [f"{path}: the root element is {{{ns}}}{local}, not an SSP 1.0 <ssv:ParameterSet>"])
     values, seen = {}, {}
     for e in entries:
         where = f"{path}:{e.line}: {e.name or '?'}"
@@ -239,7 +240,7 @@ def read(path: str, variables: dict[str, Variable], complete: bool = True) -> Ve
         if why is not None:
             problems.append(f"{where}: {why}")
     missing = [n for n in vessel_parameters(variables) if n not in seen]
-    if complete and missing and not malformed:
+    if complete and missing:
         listed = ", ".join(missing[:MAX_LISTED_MISSING]) + (" …" if len(missing) > MAX_LISTED_MISSING else "")
         problems.append(f"{path}: {len(missing)} parameter(s) missing: {listed} (a vessel file lists every parameter; "
                         "start from one of vessels/*.ssv)")

@@ -1,8 +1,9 @@
 """The SSP 1.0 package target/fmu/ElectricShip.ssp (scripts/build-fmu → scripts/pack-ssp).
 
-Its .ssd and .ssv files are valid against the SSP 1.0 schemas (those that FMPy ships); the
-example vessel's parameter sets set every parameter of the FMU by name, the KVLCC2 set only
-vessel.preset = 1 (scripts/pack-ssp says why); libcosim (libcosimpy) and Ecos (ecospy) load and
+Its .ssd and .ssv files are valid against the SSP 1.0 schemas (those that FMPy ships); its
+parameter sets are the vessel files vessels/arcticaborg.ssv and vessels/kvlcc2.ssv (every
+parameter but solver.*, by name; docs/vessel-file.md), KTR025 the example vessel's with
+plant.K_TR = 0.25; libcosim (libcosimpy) and Ecos (ecospy) load and
 run the three configurations (examples/ssp_run.py), and both end exactly, to the bit, where
 fmpy's FMU2Slave ends when given the .ssv's values and the same inputs at the same moment:
 libcosim sets the inputs' initial values before initialization, Ecos's set_real comes after it
@@ -63,16 +64,22 @@ def test_the_package_is_valid_ssp_1_0(package):
     assert (package / "resources" / "ElectricShip.fmu").read_bytes() == (ROOT / "target/fmu/ElectricShip.fmu").read_bytes()
 
 
-def test_the_parameter_sets_cover_every_parameter(package, variables):
+def test_the_parameter_sets_are_the_vessel_files(package, variables, fmu_path):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import vessel_file
+
     example, alternative = parameter_set(package, "ExampleVessel"), parameter_set(package, "KTR025")
-    params = {n for n, v in variables.items() if v.causality == "parameter"}
-    assert set(example) == set(alternative) == params
+    kvlcc2 = parameter_set(package, "KVLCC2")
+    params = {n for n, v in variables.items() if v.causality == "parameter" and not n.startswith("solver.")}
+    assert set(example) == set(alternative) == set(kvlcc2) == params
     for name in (n for n in params if variables[n].type == "Real"):
         assert example[name] == float(variables[name].start), name
     assert {n for n in params if example[n] != alternative[n]} == {"plant.K_TR"}
     assert alternative["plant.K_TR"] == 0.25
-    # the preset's set lists the preset alone: the example vessel's values would override it
-    assert parameter_set(package, "KVLCC2") == {"vessel.preset": 1}
+    assert example == vessel_file.load(str(ROOT / "vessels" / "arcticaborg.ssv"), str(fmu_path)).values
+    # the tanker's set is its vessel file: the preset and every value at the preset's
+    assert kvlcc2 == vessel_file.load(str(ROOT / "vessels" / "kvlcc2.ssv"), str(fmu_path)).values
+    assert kvlcc2["vessel.preset"] == 1 and kvlcc2["ship.L"] == 320.0
 
 
 def fmpy_run(new_sim, params: dict, inputs: dict, inputs_before_init: bool) -> dict:
