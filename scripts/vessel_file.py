@@ -192,13 +192,21 @@ def _unit_problem(e: _Entry, var: Variable, units: set[str]) -> str | None:
     return None
 
 
+def closest(name: str, names: list[str], n: int = 3) -> list[str]:
+    """Up to `n` known names nearest to `name`: those it begins (genset.P: genset.P_rated), then
+    the closest by difflib's ratio."""
+    first = [k for k in names if k.startswith(name) and k != name]
+    more = difflib.get_close_matches(name, names, n=n, cutoff=0.6)
+    return list(dict.fromkeys(first + more))[:n]
+
+
 def _entry_problem(e: _Entry, variables: dict[str, Variable], seen: dict[str, int]) -> str | None:
     """Why the entry's name cannot be set from a vessel file (None: it can)."""
     if not e.name:
         return "<ssv:Parameter> without a name"
     var = variables.get(e.name)
     if var is None:
-        close = difflib.get_close_matches(e.name, vessel_parameters(variables), n=3, cutoff=0.6)
+        close = closest(e.name, vessel_parameters(variables))
         hint = f"; the closest known names: {', '.join(close)}" if close else ""
         return f"unknown parameter (not a variable of the FMU){hint}"
     if var.causality != "parameter":

@@ -47,12 +47,26 @@ pub fn is_run_setting(name: &str) -> bool {
     name.starts_with("solver.")
 }
 
+/// The group of a parameter: its name up to the first `.` or `[` (`ship`, `pod`, `mmg`).
+fn group(name: &str) -> &str {
+    name.split(['.', '[']).next().unwrap_or(name)
+}
+
 /// The parameters of a vessel file, in the file's order: `vessel.preset` first, then every
-/// other settable parameter that is not a run setting, in the variable table's order.
+/// other settable parameter that is not a run setting, by group (the preset's group, then the
+/// others in the order of their first rows in the variable table), each in the table's order.
 pub fn vessel_parameters() -> impl Iterator<Item = &'static Var> {
     let vessel = |v: &&Var| v.causality == Causality::Parameter && v.is_settable() && !is_run_setting(v.name);
-    let preset = VARIABLES.iter().filter(vessel).filter(|v| v.name == PRESET);
-    preset.chain(VARIABLES.iter().filter(vessel).filter(|v| v.name != PRESET))
+    let mut groups: Vec<&str> = vec![group(PRESET)]; // the preset's group first, the preset leading it
+    for v in VARIABLES.iter().filter(vessel) {
+        if !groups.contains(&group(v.name)) {
+            groups.push(group(v.name));
+        }
+    }
+    let rank = move |v: &&Var| (v.name != PRESET, groups.iter().position(|g| *g == group(v.name)));
+    let mut out: Vec<&'static Var> = VARIABLES.iter().filter(vessel).collect();
+    out.sort_by_key(rank); // stable: the table's order within a group
+    out.into_iter()
 }
 
 /// The data of the example vessel with `vessel.preset` = `k` set, as a host sets it.
@@ -107,12 +121,12 @@ pub fn ssv(s: &Shipped) -> String {
         escape(s.title)
     ));
     out.push_str("  <ssv:Parameters>\n");
-    let mut group = "";
+    let mut current = "";
     for v in vessel_parameters() {
-        let g = v.name.split(['.', '[']).next().unwrap_or(v.name);
-        if g != group {
+        let g = group(v.name);
+        if g != current {
             out.push_str(&format!("    <!-- {} -->\n", g.replace("--", "- -")));
-            group = g;
+            current = g;
         }
         out.push_str(&format!(
             "    <ssv:Parameter name=\"{}\" description=\"{}\">{}</ssv:Parameter>\n",
