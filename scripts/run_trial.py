@@ -166,7 +166,8 @@ def _vessel_file(args) -> tuple[str, str, dict]:
     import vessel_file
 
     if not os.path.isfile(args.vessel):
-        raise SystemExit(f"scripts/run-trial: --vessel {args.vessel}: neither {' nor '.join(VESSELS)} nor a vessel file")
+        raise SystemExit(f"scripts/run-trial: --vessel {args.vessel}: no such file (give {' or '.join(VESSELS)}, or a "
+                         "vessel file, docs/vessel-file.md)")
     try:
         v = vessel_file.load(args.vessel, args.fmu)
     except vessel_file.VesselFileError as exc:
