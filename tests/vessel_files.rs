@@ -15,8 +15,11 @@ fn committed(s: &Shipped) -> String {
     std::fs::read_to_string(format!("{DIR}/{}", s.file)).unwrap_or_default()
 }
 
-/// The entries of a parameter set: (name, value, unit).
-fn entries(text: &str) -> Vec<(String, Value, Option<String>)> {
+/// One entry of a parameter set: (name, value, unit).
+type Entry = (String, Value, Option<String>);
+
+/// The entries of a parameter set.
+fn entries(text: &str) -> Vec<Entry> {
     let mut r = Reader::from_str(text);
     let mut out = Vec::new();
     let mut name = None;
@@ -48,7 +51,7 @@ fn entries(text: &str) -> Vec<(String, Value, Option<String>)> {
 
 /// The data after writing `entries` in their order into the example vessel's, as a host does
 /// (each value checked against the variable's declared range first).
-fn load(entries: &[(String, Value, Option<String>)]) -> Data {
+fn load(entries: &[Entry]) -> Data {
     let mut d = Data::default();
     for (name, value, _) in entries {
         let v = find_by_name(name).unwrap_or_else(|| panic!("unknown parameter {name}"));
@@ -104,7 +107,7 @@ fn every_real_entry_names_its_declared_unit() {
 }
 
 /// The three orders of the writes of `e` (its first entry is vessel.preset).
-fn orders(e: &[(String, Value, Option<String>)]) -> Vec<(&'static str, Vec<(String, Value, Option<String>)>)> {
+fn orders(e: &[Entry]) -> Vec<(&'static str, Vec<Entry>)> {
     let mut last = e[1..].to_vec();
     last.push(e[0].clone());
     let mut by_vr = e.to_vec();
@@ -112,7 +115,7 @@ fn orders(e: &[(String, Value, Option<String>)]) -> Vec<(&'static str, Vec<(Stri
     vec![("the file's order", e.to_vec()), ("vessel.preset last", last), ("by value reference", by_vr)]
 }
 
-fn edited(e: &mut [(String, Value, Option<String>)], name: &str, value: f64) {
+fn edited(e: &mut [Entry], name: &str, value: f64) {
     let entry = e.iter_mut().find(|(n, _, _)| n == name).expect(name);
     entry.1 = Value::Real(value);
 }
