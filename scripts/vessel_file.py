@@ -74,13 +74,6 @@ class Vessel:
     description: str
     values: dict = field(default_factory=dict)
 
-    def start_values(self, run: dict | None = None) -> dict:
-        """The file's values, then the run's (a run's value wins), for fmpy's start_values or
-        fmu_instance.ShipFmu.initialize (which writes them in this order, vessel.preset first)."""
-        out = dict(self.values)
-        out.update(run or {})
-        return out
-
 
 def model_variables(fmu: str) -> dict[str, Variable]:
     """The variables of `fmu` (an .fmu archive or a modelDescription.xml) by name."""
@@ -221,7 +214,7 @@ def _entry_problem(e: _Entry, variables: dict[str, Variable], seen: dict[str, in
     return None
 
 
-def read(path: str, variables: dict[str, Variable], complete: bool = True) -> Vessel:
+def read(path: str, variables: dict[str, Variable]) -> Vessel:
     """The vessel file at `path` checked against `variables` (without the order check, which
     needs the presets' files: `load` does both). Raises VesselFileError."""
     try:
@@ -248,7 +241,7 @@ def read(path: str, variables: dict[str, Variable], complete: bool = True) -> Ve
         if why is not None:
             problems.append(f"{where}: {why}")
     missing = [n for n in vessel_parameters(variables) if n not in seen]
-    if complete and missing:
+    if missing:
         listed = ", ".join(missing[:MAX_LISTED_MISSING]) + (" …" if len(missing) > MAX_LISTED_MISSING else "")
         problems.append(f"{path}: {len(missing)} parameter(s) missing: {listed} (a vessel file lists every parameter; "
                         "start from one of vessels/*.ssv)")
@@ -286,10 +279,10 @@ def _as_type(text: str, kind: str):
     return int(text) if kind == "Integer" else float(text)
 
 
-def load(path: str, fmu: str, complete: bool = True) -> Vessel:
+def load(path: str, fmu: str) -> Vessel:
     """The validated vessel file at `path` for `fmu` (an .fmu or a modelDescription.xml)."""
     variables = model_variables(fmu)
-    vessel = read(path, variables, complete)
+    vessel = read(path, variables)
     if vessel.preset != 0:
         base_path = os.path.join(VESSELS_DIR, PRESET_FILES[vessel.preset])
         base = read(base_path, variables) if os.path.abspath(base_path) != os.path.abspath(path) else vessel
