@@ -137,7 +137,7 @@ fn a_value_edited_in_a_preset_file_is_what_the_fmu_gets_in_every_order() {
 
 #[test]
 fn a_value_edited_to_the_example_vessels_is_lost_when_the_preset_comes_last() {
-    // the FMU's one limit (docs/mmg.md section 4) that scripts/vessel_file.py refuses on load:
+    // the FMU's one limit (docs/mmg.md section 4) that scripts/electricship/vessel_file.py refuses on load:
     // KVLCC2's rudder rate edited to the example vessel's own value counts as "not set" when
     // vessel.preset = 1 is written after it, and takes the preset's
     let example = find_by_name("rudder.rate_max").expect("rudder.rate_max").get(&Data::default());

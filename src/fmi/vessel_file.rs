@@ -111,7 +111,7 @@ pub fn ssv(s: &Shipped) -> String {
         "<!-- ElectricShip vessel file (docs/vessel-file.md): {}.\n     \
          Written by the crate's program write-vessel-files from vessel.preset = {}; tests/vessel_files.rs checks it is not stale.\n     \
          For your own ship copy this file, rename it and edit the values: every entry is an FMU parameter by its\n     \
-         modelDescription name, in the unit given (SI); scripts/vessel_file.py validates it. -->\n",
+         modelDescription name, in the unit given (SI); scripts/electricship/vessel_file.py validates it. -->\n",
         escape(s.title),
         s.preset
     ));

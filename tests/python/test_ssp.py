@@ -27,8 +27,18 @@ ROOT = Path(__file__).resolve().parents[2]
 SSP = ROOT / "target" / "fmu" / "ElectricShip.ssp"
 SSP_SCHEMAS = Path(fmpy.__file__).parent / "ssp" / "schema"
 SSV_NS = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
-sys.path.insert(0, str(ROOT / "examples"))
-import ssp_run  # noqa: E402
+
+def load_example(name: str):
+    """examples/NAME.py imported by its file (the examples are scripts, not a package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+ssp_run = load_example("ssp_run")
 
 
 @pytest.fixture(scope="module")
@@ -65,8 +75,7 @@ def test_the_package_is_valid_ssp_1_0(package):
 
 
 def test_the_parameter_sets_are_the_vessel_files(package, variables, fmu_path):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import vessel_file
+    from electricship import vessel_file
 
     example, alternative = parameter_set(package, "ExampleVessel"), parameter_set(package, "KTR025")
     kvlcc2 = parameter_set(package, "KVLCC2")

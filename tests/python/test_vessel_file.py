@@ -1,5 +1,5 @@
 """Vessel files (docs/vessel-file.md): vessels/*.ssv loaded into the FMU give their presets'
-parameters and runs, whatever the order of the writes; scripts/vessel_file.py refuses a bad file
+parameters and runs, whatever the order of the writes; electricship/vessel_file.py refuses a bad file
 with every problem named by file, line and parameter; run-trial, run-maneuver and the sweep run
 the file's ship and name their outputs by it."""
 
@@ -7,14 +7,13 @@ from __future__ import annotations
 
 import math
 import re
-import sys
 from pathlib import Path
 
 import pytest
 
+from electricship import vessel_file as vf
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import vessel_file as vf  # noqa: E402
 
 VESSELS = ROOT / "vessels"
 SHIPPED = {"arcticaborg.ssv": 0, "kvlcc2.ssv": 1, "dp_vessel.ssv": 2}
@@ -209,7 +208,7 @@ def vf_repr(x: float) -> str:
 
 
 def test_run_trial_runs_the_file_and_names_its_files_by_it(tmp_path, fmu_path):
-    import run_trial
+    from electricship import run_trial
 
     own = edited(tmp_path, value_of("hull.C66", 'value="3.5593"', 'value="7"'), base="arcticaborg.ssv", name="myship.ssv")
     common = ["--maneuver", "turning", "--duration", "30", "--no-plots", "--fmu", str(fmu_path), "--out", str(tmp_path)]
@@ -223,7 +222,7 @@ def test_run_trial_runs_the_file_and_names_its_files_by_it(tmp_path, fmu_path):
 
 
 def test_run_trial_stops_on_a_bad_file_with_its_problems(tmp_path, fmu_path):
-    import run_trial
+    from electricship import run_trial
 
     bad = edited(tmp_path, lambda t: t.replace(entry("hull.C66"), entry("hull.C666")))
     with pytest.raises(SystemExit) as exc:
@@ -232,7 +231,7 @@ def test_run_trial_stops_on_a_bad_file_with_its_problems(tmp_path, fmu_path):
 
 
 def test_run_maneuver_runs_the_file_and_names_its_files_by_it(tmp_path, fmu_path):
-    import maneuver
+    from electricship import maneuver
 
     a = vf.load(str(VESSELS / "arcticaborg.ssv"), str(fmu_path)).values
     res_d, length, _ = maneuver.run(str(fmu_path), 0.15)
@@ -245,7 +244,7 @@ def test_run_maneuver_runs_the_file_and_names_its_files_by_it(tmp_path, fmu_path
 
 
 def test_the_sweep_runs_the_files_ship(fmu_path):
-    import sweep_runs
+    from electricship import sweep_runs
 
     a = vf.load(str(VESSELS / "arcticaborg.ssv"), str(fmu_path)).values
     point = {"plant.K_TR": 0.15, "alpha": 0.3}
