@@ -227,9 +227,20 @@ def run(args):
     # the vessel's values first (vessel.preset leading), the trial's own settings win
     trial.starts = {**vessel, **trial.starts} if args.vessel not in VESSELS else {**trial.starts, **vessel}
     outputs = SHIP + MAN + [n for n in scenarios.ELECTRICAL + MORE if n in names]
-    res = fmpy.simulate_fmu(args.fmu, start_time=0.0, stop_time=trial.stop, step_size=args.interval,
-                            output_interval=args.interval, start_values=trial.starts, input=trial.table,
-                            output=outputs, validate=False)
+    errors = []  # the FMU's error messages (status >= fmi2Error), logged whatever the debug logging
+
+    def log(env, name, status, category, msg):  # fmpy's own printing, and the errors kept for the report
+        fmpy.fmi1.printLogMessage(env, name, status, category, msg)
+        if status >= 3:
+            errors.append(msg)
+
+    try:
+        res = fmpy.simulate_fmu(args.fmu, start_time=0.0, stop_time=trial.stop, step_size=args.interval,
+                                output_interval=args.interval, start_values=trial.starts, input=trial.table,
+                                output=outputs, validate=False, logger=log)
+    except fmpy.fmi1.FMICallException as exc:
+        why = errors[-1].decode(errors="replace") if errors else str(exc)
+        raise SystemExit(f"scripts/run-trial: the FMU refused the {args.maneuver} run of {label}: {why}") from None
     return trial, res, md, length, v0
 
 

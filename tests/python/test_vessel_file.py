@@ -253,3 +253,16 @@ def test_the_sweep_runs_the_files_ship(fmu_path):
     assert plain["error"] == "" and keep(shipped) == keep(plain)
     other = sweep_runs.run_point(str(fmu_path), point, {**a, "hull.C66": 7.0})
     assert other["D_C_L"] > plain["D_C_L"] * 1.1
+
+
+def test_run_trial_reports_the_fmus_refusal_of_a_ship_that_cannot_start(fmu_path):
+    # the DP vessel's sets (2 x 223 kW) cannot carry both pods at full telegraph under way: the FMU
+    # refuses the steady start, and run-trial says so with the FMU's reason, not a traceback
+    from electricship import run_trial
+
+    with pytest.raises(SystemExit) as exc:
+        run_trial.indicators(["--maneuver", "turning", "--vessel", str(VESSELS / "dp_vessel.ssv"), "--duration", "60",
+                              "--fmu", str(fmu_path)])
+    msg = str(exc.value)
+    assert msg.startswith("scripts/run-trial: the FMU refused the turning run of dp_vessel: fmi2ExitInitializationMode"), msg
+    assert "no steady state" in msg and "above xi_max = 1.1" in msg, msg
