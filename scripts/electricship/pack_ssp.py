@@ -10,24 +10,21 @@ Packs the SSP 1.0 package of ElectricShip: target/fmu/ElectricShip.ssp.
     KTR025.ssd                   the same system with resources/KTR025.ssv: the alternative
                                  configuration, a bow thruster of power share K_TR = 0.25
     resources/ElectricShip.fmu   the FMU (scripts/build-fmu builds it first)
-    resources/ExampleVessel.ssv  every parameter of the FMU at its start value (the example
-                                 vessel "Arcticaborg", docs/parameters.md)
-    resources/KTR025.ssv         the example vessel's parameters with plant.K_TR = 0.25
+    resources/ExampleVessel.ssv  the vessel file vessels/arcticaborg.ssv (the example vessel
+                                 "Arcticaborg": vessel.preset = 0 and every parameter but solver.*)
+    resources/KTR025.ssv         the same with plant.K_TR = 0.25
     KVLCC2.ssd                   the KVLCC2 tanker (L = 320 m, MMG hull, one screw and rudder)
-    resources/KVLCC2.ssv         vessel.preset = 1 and nothing else
+    resources/KVLCC2.ssv         the vessel file vessels/kvlcc2.ssv (vessel.preset = 1 and every
+                                 parameter at the preset's value)
 
-The parameter sets set parameters by name, read from the FMU's modelDescription.xml (which is
-generated from the variable table). Each .ssd carries one ParameterBinding, so every SSP tool
-(those that apply all bindings in order and those that take the first) reads the same values.
-
-A set of the example vessel lists every parameter (its start value, or the override). A preset
-set (KVLCC2) lists vessel.preset and only the values that must differ from the preset's: the
-FMU counts a parameter whose value differs from the current preset's as set by the user and
-keeps it whatever the order of the writes (docs/mmg.md §4), so listing the example vessel's
-start values beside vessel.preset = 1 would override the tanker with the example vessel. To
-change a KVLCC2 parameter, add it to the preset's overrides in CONFIGURATIONS; a value equal to
-the example vessel's start value cannot be told from "not set" and is replaced by the preset's.
-The DefaultExperiment is the FMU's, with the OSP annotation of its communication step.
+The parameter sets are the vessel files of vessels/ (docs/vessel-file.md), checked against the
+FMU's modelDescription.xml by electricship/vessel_file.py before packing (a problem stops the
+packing), with a configuration's overrides written into its copy. Each .ssd carries one
+ParameterBinding, so every SSP tool (those that apply all bindings in order and those that
+take the first) reads the same values. A vessel file lists every value at its preset's, so the
+FMU's preset rule (docs/mmg.md §4) gives the same parameters whether a tool writes
+vessel.preset first or last (tests/vessel_files.rs). The DefaultExperiment is the FMU's, with
+the OSP annotation of its communication step.
 
 The archive is deterministic (fixed time stamps, fixed order).
 """
@@ -35,28 +32,31 @@ The archive is deterministic (fixed time stamps, fixed order).
 from __future__ import annotations
 
 import argparse
+import re
 import sys
+import tempfile
 import zipfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from electricship import vessel_file
+
 ROOT = Path(__file__).resolve().parents[2]
+VESSELS = ROOT / "vessels"
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 OSP_ANNOTATION = "com.opensimulationplatform"
 OSP_NS = "http://opensimulationplatform.com/SSP/OSPAnnotations"
 
-# name of the parameter set -> (ssd file, overrides, description, every parameter listed?):
-# a full set lists every parameter at its start value or the override; a preset set lists only
-# its overrides (vessel.preset and what must differ from the preset's values).
+# name of the parameter set -> (ssd file, vessel file under vessels/, overrides, description)
 CONFIGURATIONS = {
-    "ExampleVessel": ("SystemStructure.ssd", {}, "the example vessel (Arcticaborg), default parameters", True),
-    "KTR025": ("KTR025.ssd", {"plant.K_TR": "0.25"},
-               "the example vessel with a bow thruster of power share K_TR = 0.25", True),
-    "KVLCC2": ("KVLCC2.ssd", {"vessel.preset": "1"},
-               "the KVLCC2 tanker at full scale (vessel.preset = 1: MMG hull, one screw and rudder)", False),
+    "ExampleVessel": ("SystemStructure.ssd", "arcticaborg.ssv", {}, "the example vessel (Arcticaborg), default parameters"),
+    "KTR025": ("KTR025.ssd", "arcticaborg.ssv", {"plant.K_TR": "0.25"},
+               "the example vessel with a bow thruster of power share K_TR = 0.25"),
+    "KVLCC2": ("KVLCC2.ssd", "kvlcc2.ssv", {},
+               "the KVLCC2 tanker at full scale (vessel.preset = 1: MMG hull, one screw and rudder)"),
 }
 TYPES = ("Real", "Integer", "Boolean", "String")
 
@@ -72,14 +72,19 @@ def read_model_description(fmu: Path):
     return variables, exp
 
 
-def ssv(name: str, params: list[tuple[str, str, str]]) -> str:
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             f'<ssv:ParameterSet xmlns:ssv="{SSV_NS}" version="1.0" name="{name}">',
-             "  <ssv:Parameters>"]
-    for pname, kind, value in params:
-        lines.append(f"    <ssv:Parameter name={quoteattr(pname)}><ssv:{kind} value={quoteattr(value)}/></ssv:Parameter>")
-    lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""]
-    return "\n".join(lines)
+def ssv(name: str, vessel: str, overrides: dict[str, str]) -> str:
+    """The vessel file vessels/`vessel` as parameter set `name`, each override's value written
+    into its entry (one entry a line, as write-vessel-files writes them)."""
+    text = (VESSELS / vessel).read_text(encoding="utf-8")
+    text, n = re.subn(r'(<ssv:ParameterSet [^>]*?name=)"[^"]*"', lambda m: f'{m.group(1)}{quoteattr(name)}', text, count=1)
+    if n != 1:
+        raise ValueError(f"vessels/{vessel}: no <ssv:ParameterSet name=...>")
+    for pname, value in overrides.items():
+        pattern = r'(<ssv:Parameter name=' + re.escape(quoteattr(pname)) + r'[^>]*><ssv:\w+ value=)"[^"]*"'
+        text, n = re.subn(pattern, lambda m: f"{m.group(1)}{quoteattr(value)}", text)
+        if n != 1:
+            raise ValueError(f"vessels/{vessel}: {pname} is not one entry of the file")
+    return text
 
 
 def ssd(set_name: str, description: str, connectors, exp) -> str:
@@ -137,18 +142,19 @@ def main(argv: list[str]) -> int:
     if exp is None or exp.get("stopTime") is None or exp.get("stepSize") is None:
         print("[pack-ssp] error: modelDescription.xml has no complete DefaultExperiment", file=sys.stderr)
         return 1
-    params = [(n, k, s) for n, c, k, s in variables if c == "parameter" and s is not None]
     connectors = [(n, c, k) for n, c, k, _ in variables if c in ("input", "output") and k in TYPES]
-    known = {n for n, _, _ in params}
     entries = []
-    for set_name, (ssd_name, overrides, description, full) in CONFIGURATIONS.items():
-        unknown = set(overrides) - known
-        if unknown:
-            print(f"[pack-ssp] error: {set_name} sets unknown parameters {sorted(unknown)}", file=sys.stderr)
+    for set_name, (ssd_name, vessel, overrides, description) in CONFIGURATIONS.items():
+        try:
+            text = ssv(set_name, vessel, overrides)
+            with tempfile.TemporaryDirectory() as d:  # the set as packed, checked as a vessel file
+                (Path(d) / f"{set_name}.ssv").write_text(text, encoding="utf-8")
+                checked = vessel_file.load(str(Path(d) / f"{set_name}.ssv"), str(fmu))
+        except (ValueError, OSError) as exc:
+            print(f"[pack-ssp] error: {set_name}: {exc}", file=sys.stderr)
             return 1
-        values = [(n, k, overrides.get(n, s)) for n, k, s in params if full or n in overrides]
         entries.append((ssd_name, ssd(set_name, description, connectors, exp).encode()))
-        entries.append((f"resources/{set_name}.ssv", ssv(set_name, values).encode()))
+        entries.append((f"resources/{set_name}.ssv", text.encode()))
     entries.sort(key=lambda e: (e[0] != "SystemStructure.ssd", e[0]))
     entries.insert(1, ("resources/ElectricShip.fmu", fmu.read_bytes()))
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -162,7 +168,7 @@ def main(argv: list[str]) -> int:
             zf.writestr(info, data)
     tmp.replace(out)
     print(f"[pack-ssp] wrote {out.relative_to(ROOT) if out.is_relative_to(ROOT) else out} "
-          f"({len(entries)} files; {len(params)} parameters in a full set)")
+          f"({len(entries)} files; {len(checked.values)} parameters in a vessel file)")
     return 0
 
 

@@ -23,9 +23,13 @@ one after the other with fmi2Reset between them. Results:
 a Parquet table (one row per point), and with --plots contour maps (D_C and the electrical limits'
 use over the first two axes, one per value of the others) as PNGs; a progress bar on stderr.
 
-Usage: scripts/sweep [--param NAME=v,...]... [--workers N | --scheduler ADDRESS] [--out DIR]
-                     [--serial] [--plots] [--fmu PATH]
-Writes only into --out (default out/sweep): sweep.parquet and, with --plots, *.png.
+Vessel (--vessel FILE, docs/vessel-file.md): every point runs the ship of the vessel file (its values
+first, the point's over them; default: the example vessel, the FMU's start values), and the file's
+name (its stem) names the outputs: sweep_<vessel>.parquet, sweep_<vessel>_<tag>.png.
+
+Usage: scripts/sweep [--vessel FILE] [--param NAME=v,...]... [--workers N | --scheduler ADDRESS]
+                     [--out DIR] [--serial] [--plots] [--fmu PATH]
+Writes only into --out (default out/sweep): sweep.parquet (sweep_<vessel>.parquet) and, with --plots, *.png.
 """
 from __future__ import annotations
 
@@ -99,12 +103,12 @@ def check_axes(fmu: str, axes: dict) -> None:
             raise SystemExit(f"sweep: --param {name}: {what} of the FMU (docs/variables.md)")
 
 
-def run_serial(fmu: str, points: list[dict]) -> tuple[list[dict], float]:
+def run_serial(fmu: str, points: list[dict], vessel: dict | None = None) -> tuple[list[dict], float]:
     """The points in this process: (rows, wall seconds)."""
     from tqdm import tqdm
 
     t0 = time.perf_counter()
-    rows = [run_point(fmu, p) for p in tqdm(points, desc="sweep (serial)", unit="run")]
+    rows = [run_point(fmu, p, vessel) for p in tqdm(points, desc="sweep (serial)", unit="run")]
     return rows, time.perf_counter() - t0
 
 
@@ -173,7 +177,7 @@ def dask_client(workers: int, scheduler: str | None, fmu: str):
             cluster.close()
 
 
-def run_on(client, shipped: str, points: list[dict]) -> tuple[list[dict], float]:
+def run_on(client, shipped: str, points: list[dict], vessel: dict | None = None) -> tuple[list[dict], float]:
     """The points on the client's workers, each run on the FMU shipped to the worker as
     `shipped` (dask_client), results in the points' order: (rows, wall seconds from the first
     submission to the last result)."""
@@ -181,7 +185,7 @@ def run_on(client, shipped: str, points: list[dict]) -> tuple[list[dict], float]
     from tqdm import tqdm
 
     t0 = time.perf_counter()
-    futures = [client.submit(run_shipped_point, shipped, p, pure=False, key=f"point-{i}")
+    futures = [client.submit(run_shipped_point, shipped, p, vessel, pure=False, key=f"point-{i}")
                for i, p in enumerate(points)]
     index = {f.key: i for i, f in enumerate(futures)}
     rows: list = [None] * len(points)
@@ -190,12 +194,13 @@ def run_on(client, shipped: str, points: list[dict]) -> tuple[list[dict], float]
     return rows, time.perf_counter() - t0
 
 
-def run_dask(fmu: str, points: list[dict], workers: int = 2, scheduler: str | None = None) -> tuple[list[dict], float]:
+def run_dask(fmu: str, points: list[dict], workers: int = 2, scheduler: str | None = None,
+             vessel: dict | None = None) -> tuple[list[dict], float]:
     with dask_client(workers, scheduler, fmu) as (client, shipped):
-        return run_on(client, shipped, points)
+        return run_on(client, shipped, points, vessel)
 
 
-def contour_maps(df, axes: dict, out: str) -> list[str]:
+def contour_maps(df, axes: dict, out: str, prefix: str = "sweep") -> list[str]:
     """D_C and the margins over the first two axes, one figure per combination of the others."""
     import matplotlib
 
@@ -230,11 +235,25 @@ def contour_maps(df, axes: dict, out: str) -> list[str]:
         tag = "_".join(f"{n}={v}" for n, v in zip(rest, combo)) or "all"
         fig.suptitle(f"paper's maneuver: D_C and electrical margins ({tag})")
         fig.tight_layout()
-        path = os.path.join(out, f"sweep_{tag}.png")
+        path = os.path.join(out, f"{prefix}_{tag}.png")
         fig.savefig(path, dpi=100)
         plt.close(fig)
         paths.append(path)
     return paths
+
+
+def load_vessel(path: str | None, fmu: str) -> tuple[dict | None, str]:
+    """(--vessel's values or None, the outputs' prefix: sweep or sweep_<the file's stem>); a file
+    with problems stops the sweep with every problem named (scripts/electricship/vessel_file.py)."""
+    if not path:
+        return None, "sweep"
+    from electricship import vessel_file
+
+    try:
+        v = vessel_file.load(path, fmu)
+    except vessel_file.VesselFileError as exc:
+        raise SystemExit(f"sweep: --vessel {exc}") from None
+    return v.values, f"sweep_{v.name}"
 
 
 def main(argv=None) -> int:
@@ -249,6 +268,8 @@ def main(argv=None) -> int:
                     help="directory of sweep.parquet and the maps (default out/sweep)")
     ap.add_argument("--plots", action="store_true", help="write the contour maps as PNGs")
     ap.add_argument("--fmu", default=default_fmu(), help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
+    ap.add_argument("--vessel", metavar="FILE", help="a vessel file (.ssv, docs/vessel-file.md): the ship every point runs "
+                    "(default: the example vessel); its stem names the outputs")
     args = ap.parse_args(argv)
     if not os.path.isfile(args.fmu):
         print(f"sweep: {args.fmu} not found (build it with scripts/build-fmu)", file=sys.stderr)
@@ -257,14 +278,17 @@ def main(argv=None) -> int:
 
     axes = parse_axes(args.param)
     check_axes(args.fmu, axes)
+    vessel, prefix = load_vessel(args.vessel, args.fmu)
     points = grid_points(axes)
     if args.serial:
-        rows, wall = run_serial(args.fmu, points)
+        rows, wall = run_serial(args.fmu, points, vessel)
     else:
-        rows, wall = run_dask(args.fmu, points, args.workers, args.scheduler)
+        rows, wall = run_dask(args.fmu, points, args.workers, args.scheduler, vessel)
     os.makedirs(args.out, exist_ok=True)
     df = limit_use(pd.DataFrame(rows))
-    path = os.path.join(args.out, "sweep.parquet")
+    if args.vessel:
+        df.insert(0, "vessel", prefix.removeprefix("sweep_"))
+    path = os.path.join(args.out, f"{prefix}.parquet")
     df.to_parquet(path, engine="pyarrow", index=False)
     mode = "serial" if args.serial else (f"scheduler {args.scheduler}" if args.scheduler else f"{args.workers} workers")
     print(f"{len(points)} runs in {wall:.2f} s wall ({mode}): {len(points) / wall:.2f} runs/s -> {path}")
@@ -275,7 +299,7 @@ def main(argv=None) -> int:
     if len(bad):
         print(f"{len(bad)} run(s) refused: {bad['error'].iloc[0]}")
     if args.plots:
-        for p in contour_maps(df, axes, args.out):
+        for p in contour_maps(df, axes, args.out, prefix):
             print(f"contour map -> {p}")
     return 0
 
