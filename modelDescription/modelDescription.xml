@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{2d3f69f7-0635-8d92-a083-781ecfde1f60}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{1d252206-30ae-8e02-b225-0adaaaa9d2e6}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="35">
+  <ModelExchange modelIdentifier="ElectricShip" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -71,6 +72,12 @@
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="var">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -1642,6 +1649,156 @@
     <ScalarVariable name="grid.P_available" valueReference="19800" description="External grid: active power its online generator sets can give the ship&apos;s loads (W: their rating less the grid&apos;s other loads), from the grid model&apos;s power management; the ship&apos;s PMS limits the propulsion to pms.P_limit of it (0 = not given: no limit; used when grid.external)" causality="input" variability="continuous">
       <Real unit="W" min="0" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="state.genset.omega_D" valueReference="20000" description="Generator sets (one aggregate): engine speed, per unit of rated speed (omega_D)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.genset.xi_D" valueReference="20001" description="Generator sets: fuel rack, per unit of the rated engine torque (xi_D)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.genset.y_is" valueReference="20002" description="Generator sets: isodromic feedback of the speed governor, per unit speed (y_is)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.genset.Eq1" valueReference="20003" description="Generator sets: transient EMF E&apos;_q, per unit of rated voltage" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.genset.E_fd" valueReference="20004" description="Generator sets: exciter field voltage E_fd, per unit of the air-gap-line field" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.genset.x_avr" valueReference="20005" description="Generator sets: AVR integrator, per unit field voltage (0 with a P-only AVR)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.propulsion[1].alpha" valueReference="20006" description="Converter 1 output frequency alpha, per unit of rated frequency" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.propulsion[2].alpha" valueReference="20007" description="Converter 2 output frequency alpha, per unit of rated frequency" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.propulsion[1].omega_M" valueReference="20008" description="Propulsion motor 1 speed, per unit of rated motor speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.propulsion[2].omega_M" valueReference="20009" description="Propulsion motor 2 speed, per unit of rated motor speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.propulsion[1].azimuth" valueReference="20010" description="Pod 1 azimuth" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.propulsion[2].azimuth" valueReference="20011" description="Pod 2 azimuth" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.bowThruster.gamma" valueReference="20012" description="Bow thruster soft-starter voltage ratio" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.sternThruster.gamma" valueReference="20013" description="Stern thruster soft-starter voltage ratio" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.bowThruster.pitch" valueReference="20014" description="Bow thruster pitch ratio P/D, signed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.sternThruster.pitch" valueReference="20015" description="Stern thruster pitch ratio P/D, signed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.bowThruster.omega" valueReference="20016" description="Bow thruster motor speed, per unit of rated speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.sternThruster.omega" valueReference="20017" description="Stern thruster motor speed, per unit of rated speed" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.rudder.delta" valueReference="20018" description="Rudder angle" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ship.u" valueReference="20019" description="Hull velocity along the body x axis (the per-unit state times v0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ship.v" valueReference="20020" description="Hull velocity along the body y axis (the per-unit state times v0)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ship.r" valueReference="20021" description="Yaw rate (the per-unit state times v0/L)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ship.x" valueReference="20022" description="Track of G, earth-frame X (the per-unit state times L)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ship.y" valueReference="20023" description="Track of G, earth-frame Y (the per-unit state times L)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.ship.psi" valueReference="20024" description="Heading" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.genset.omega_D)" valueReference="20100" description="Time derivative of state.genset.omega_D" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="519" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.genset.xi_D)" valueReference="20101" description="Time derivative of state.genset.xi_D" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="520" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.genset.y_is)" valueReference="20102" description="Time derivative of state.genset.y_is" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="521" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.genset.Eq1)" valueReference="20103" description="Time derivative of state.genset.Eq1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="522" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.genset.E_fd)" valueReference="20104" description="Time derivative of state.genset.E_fd" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="523" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.genset.x_avr)" valueReference="20105" description="Time derivative of state.genset.x_avr" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="524" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[1].alpha)" valueReference="20106" description="Time derivative of state.propulsion[1].alpha" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="525" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[2].alpha)" valueReference="20107" description="Time derivative of state.propulsion[2].alpha" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="526" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[1].omega_M)" valueReference="20108" description="Time derivative of state.propulsion[1].omega_M" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="527" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[2].omega_M)" valueReference="20109" description="Time derivative of state.propulsion[2].omega_M" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="528" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[1].azimuth)" valueReference="20110" description="Time derivative of state.propulsion[1].azimuth" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="529" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[2].azimuth)" valueReference="20111" description="Time derivative of state.propulsion[2].azimuth" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="530" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.bowThruster.gamma)" valueReference="20112" description="Time derivative of state.bowThruster.gamma" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="531" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.sternThruster.gamma)" valueReference="20113" description="Time derivative of state.sternThruster.gamma" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="532" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.bowThruster.pitch)" valueReference="20114" description="Time derivative of state.bowThruster.pitch" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="533" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.sternThruster.pitch)" valueReference="20115" description="Time derivative of state.sternThruster.pitch" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="534" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.bowThruster.omega)" valueReference="20116" description="Time derivative of state.bowThruster.omega" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="535" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.sternThruster.omega)" valueReference="20117" description="Time derivative of state.sternThruster.omega" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="536" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.rudder.delta)" valueReference="20118" description="Time derivative of state.rudder.delta" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="537" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ship.u)" valueReference="20119" description="Time derivative of state.ship.u" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="538" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ship.v)" valueReference="20120" description="Time derivative of state.ship.v" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="539" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ship.r)" valueReference="20121" description="Time derivative of state.ship.r" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="540" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ship.x)" valueReference="20122" description="Time derivative of state.ship.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="541" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ship.y)" valueReference="20123" description="Time derivative of state.ship.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="542" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.ship.psi)" valueReference="20124" description="Time derivative of state.ship.psi" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="543" unit="rad/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1833,6 +1990,33 @@
       <Unknown index="504"/>
       <Unknown index="505"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="25"/>
       <Unknown index="26"/>
@@ -2065,6 +2249,56 @@
       <Unknown index="507"/>
       <Unknown index="508"/>
       <Unknown index="509"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

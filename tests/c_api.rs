@@ -64,10 +64,10 @@ fn instantiate_refuses_wrong_guid_type_and_name() {
     assert_eq!(m.len(), 1);
     assert_eq!(m[0].status, ERROR);
     assert!(m[0].message.contains("does not match") && m[0].message.contains(&guid()), "{}", m[0].message);
-    // Model Exchange is not implemented.
-    let (c, log, _cb) = Fmu::with("x", &guid(), 0, false);
+    // An fmuType that is neither Model Exchange (0) nor Co-Simulation (1).
+    let (c, log, _cb) = Fmu::with("x", &guid(), 2, false);
     assert!(c.is_null());
-    assert!(log.lock().unwrap()[0].message.contains("Co-Simulation"));
+    assert!(log.lock().unwrap()[0].message.contains("fmi2ModelExchange (0) or fmi2CoSimulation (1)"));
     // Empty (white-space) instance name.
     let (c, log, _cb) = Fmu::with("  ", &guid(), 1, false);
     assert!(c.is_null());

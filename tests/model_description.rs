@@ -116,6 +116,13 @@ fn header_flags_and_default_experiment() {
     ] {
         assert_eq!(cs.attrs[flag], value, "{flag}");
     }
+    // Model Exchange in the same file, the same binary; an event indicator per event function
+    let me = elems.iter().find(|e| e.name == "ModelExchange").unwrap();
+    assert_eq!(me.attrs["modelIdentifier"], "ElectricShip");
+    assert_eq!(me.attrs["completedIntegratorStepNotNeeded"], "false");
+    assert_eq!(root.attrs["numberOfEventIndicators"], electric_ship::model::plant::events::N.to_string());
+    let order: Vec<&str> = elems.iter().map(|e| e.name.as_str()).filter(|n| *n == "ModelExchange" || *n == "CoSimulation").collect();
+    assert_eq!(order, ["ModelExchange", "CoSimulation"], "the schema's order");
     let de = elems.iter().find(|e| e.name == "DefaultExperiment").unwrap();
     assert_eq!(de.attrs["startTime"], "0");
     // 40 L / v0 with L = 65.1 m and v0 = 13 kn = 13 · 1852 / 3600 m/s: 389.367 s.
@@ -144,14 +151,30 @@ fn model_structure_follows_the_rules() {
         VARIABLES.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     assert!(!outputs.is_empty());
     assert_eq!(indices("Outputs"), outputs);
-    // InitialUnknowns (FMI 2.0 §2.2.8, CS without exposed states): outputs with initial
-    // approx or calculated, and calculated parameters.
+    // Derivatives: the rows with a derivative= attribute, in table order; each names its state.
+    let derivatives: Vec<usize> =
+        VARIABLES.iter().enumerate().filter(|(_, v)| v.derivative_of.is_some()).map(|(i, _)| i + 1).collect();
+    assert_eq!(derivatives.len(), electric_ship::model::N_STATES);
+    assert_eq!(indices("Derivatives"), derivatives);
+    let states: Vec<usize> = derivatives
+        .iter()
+        .map(|&i| {
+            let vr = VARIABLES[i - 1].derivative_of.unwrap();
+            VARIABLES.iter().position(|v| v.vr == vr).unwrap() + 1
+        })
+        .collect();
+    let attr: Vec<usize> = elems.iter().filter_map(|e| e.attrs.get("derivative")).map(|d| d.parse().unwrap()).collect();
+    assert_eq!(attr, states, "derivative= names the state's 1-based index");
+    // InitialUnknowns (FMI 2.0 §2.2.8): outputs with initial approx or calculated, calculated
+    // parameters, and the continuous states and their derivatives (initial calculated).
     let initial: Vec<usize> = VARIABLES
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
+        .filter(|(i, v)| {
             (v.causality == Causality::Output && matches!(v.initial, Some(Initial::Calculated | Initial::Approx)))
                 || v.causality == Causality::CalculatedParameter
+                || derivatives.contains(&(i + 1))
+                || states.contains(&(i + 1))
         })
         .map(|(i, _)| i + 1)
         .collect();

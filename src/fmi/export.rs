@@ -1,6 +1,6 @@
-//! The 34 FMI 2.0 common and Co-Simulation functions, exported with their C names (the FMU-state
-//! functions in `export/fmu_state.rs`, the status inquiries and the functions not provided in
-//! `export/status.rs`).
+//! The 44 FMI 2.0 functions (common, Co-Simulation and Model Exchange), exported with their C
+//! names (the FMU-state functions in `export/fmu_state.rs`, the status inquiries and the
+//! functions not provided in `export/status.rs`, the Model Exchange ones in `export/me.rs`).
 //!
 //! Each function only converts its arguments (null checks, slices, `fmi2Boolean` → `bool`,
 //! enum integers → Rust enums) and forwards to a safe [`Instance`] method through one
@@ -8,8 +8,9 @@
 //! 1. looks the handle up in the registry ([`super::registry`]) without reading through it,
 //!    and refuses a null, freed, foreign or junk handle (`fmi2Error`, nothing to log to) or an
 //!    instance busy with another call (`fmi2Error`);
-//! 2. consults the state machine ([`allowed`]) and refuses an illegal call with a log line
-//!    naming the function and the state;
+//! 2. refuses a function of the other interface (`fmi2DoStep` on a Model Exchange instance,
+//!    `fmi2SetTime` on a Co-Simulation one) and consults the state machine ([`allowed`]),
+//!    refusing an illegal call with a log line naming the function and the state;
 //! 3. runs the body under `std::panic::catch_unwind`: a panic becomes `fmi2Error` and a log
 //!    line, never an abort across the C boundary;
 //! 4. logs a failure once, prefixed with the function name, and applies the standard's state
@@ -41,13 +42,15 @@ use super::guid;
 use super::instance::{resource_path, Instance};
 use super::logging::{log_raw, to_c_string, LogCategory, Logger};
 use super::registry;
-use super::state::{allowed, Function};
+use super::state::{allowed, Function, Interface};
 use super::types::*;
 use super::variables::{Kind, Value};
 
 mod fmu_state;
+mod me;
 mod status;
 pub use fmu_state::*;
+pub use me::*;
 pub use status::*;
 
 /// The message of a panic payload.
@@ -72,6 +75,15 @@ pub fn with_instance(c: fmi2Component, f: Function, body: impl FnOnce(&mut Insta
     };
     let inst: &mut Instance = &mut guard;
     let result = catch_unwind(AssertUnwindSafe(|| {
+        let own = f.interface();
+        if own != Interface::Common && own != inst.interface {
+            return Err(Failure::error(format!(
+                "{} is a {} function: this instance was instantiated for {}",
+                f.name(),
+                own.name(),
+                inst.interface.name()
+            )));
+        }
         if !allowed(f, inst.core.mode) {
             return Err(Failure::error(format!("illegal call in state {}", inst.core.mode.name())));
         }
@@ -246,11 +258,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
             Err(e) => return refuse(&e.message),
         }
-        if fmuType != FMI2_CO_SIMULATION {
-            return refuse(&format!(
-                "fmuType = {fmuType}: this FMU implements only Co-Simulation (fmi2CoSimulation = {FMI2_CO_SIMULATION})"
-            ));
-        }
+        let interface = match fmuType {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+            _ => {
+                return refuse(&format!(
+                    "fmuType = {fmuType}: must be fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) or fmi2CoSimulation ({FMI2_CO_SIMULATION})"
+                ))
+            }
+        };
         let logger = Logger::new(logger_cb, env, name, loggingOn != FMI2_FALSE);
         let resource_dir = if fmuResourceLocation.is_null() {
             logger.log(Status::Ok, LogCategory::Events, "fmi2Instantiate: no resource location given (none needed)");
@@ -268,8 +284,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 }
             }
         };
-        let inst = Instance::new(logger, resource_dir);
-        inst.log_event(&format!("fmi2Instantiate: instance \"{name}\" created (GUID {expected})"));
+        let inst = Instance::new_for(logger, resource_dir, interface);
+        inst.log_event(&format!("fmi2Instantiate: {} instance \"{name}\" created (GUID {expected})", interface.name()));
         registry::insert(inst)
     }));
     result.unwrap_or(std::ptr::null_mut())

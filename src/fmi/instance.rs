@@ -16,7 +16,7 @@ use super::logging::{LogCategory, Logger};
 use crate::solver::{Method, Rkm, SolverError, Tolerances};
 use super::stepping::{step_end, StepEnd};
 use crate::numfmt::G;
-use super::state::{ModelState, Function};
+use super::state::{Function, Interface, ModelState};
 use super::types::{Failure, FmiResult, Status, StatusKind};
 use super::variables::{self, Causality, Data, Kind, Value, Var, Variability};
 
@@ -56,6 +56,8 @@ pub struct Core {
     pub terminated: bool,
     /// Status of the last `fmi2DoStep` (`fmi2DoStepStatus`).
     pub last_step: Status,
+    /// Model Exchange: the event functions' reference signs and the pending flags (`me.rs`).
+    pub me: super::me::MeCore,
 }
 
 impl Default for Core {
@@ -73,6 +75,7 @@ impl Default for Core {
             stop_time: None,
             terminated: false,
             last_step: Status::Ok,
+            me: Default::default(),
         }
     }
 }
@@ -88,6 +91,7 @@ impl Core {
         self.data.outputs = match &mut self.plant {
             Some(p) => {
                 p.inputs = inputs;
+                variables::states::fill(&mut self.data, p, self.time, &self.y);
                 p.outputs(self.time, &self.y)
             }
             None => {
@@ -97,6 +101,7 @@ impl Core {
                 let y0 = p
                     .initial_state()
                     .map_err(|e| Failure::error(format!("cannot compute the outputs: {e}")))?;
+                variables::states::fill(&mut self.data, &p, self.time, &y0);
                 p.outputs(self.time, &y0)
             }
         };
@@ -125,12 +130,20 @@ pub struct Instance {
     /// The FMU states this instance handed out and the host has not freed, by the serial
     /// number of their handle (`registry`); freed with the instance.
     pub states: HashMap<u64, Core>,
+    /// The interface it was instantiated for (`fmi2CoSimulation` or `fmi2ModelExchange`).
+    pub interface: Interface,
 }
 
 impl Instance {
     /// A fresh instance in state `Instantiated` with the model's defaults.
     pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Instance {
+        Instance::new_for(logger, resource_dir, Interface::CoSimulation)
+    }
+
+    /// A fresh instance of the given interface (Co-Simulation or Model Exchange).
+    pub fn new_for(logger: Logger, resource_dir: Option<PathBuf>, interface: Interface) -> Instance {
         Instance {
+            interface,
             logger,
             resource_dir,
             core: Core::default(),
@@ -242,7 +255,11 @@ impl Instance {
         self.core.solver.set_pi_control(self.core.data.pi_control_for(method));
         self.core.terminated = false;
         self.core.last_step = Status::Ok;
-        self.core.mode = ModelState::StepComplete;
+        self.core.me = Default::default();
+        self.core.mode = match self.interface {
+            Interface::ModelExchange => ModelState::EventMode,
+            _ => ModelState::StepComplete,
+        };
         self.log_event(&format!("fmi2ExitInitializationMode: initialized at t = {} s", self.core.time));
         self.supply_logged = None;
         Ok(self.log_supply_change("fmi2ExitInitializationMode"))
@@ -322,13 +339,26 @@ impl Instance {
     }
 
     /// May `v` be set now? (Causality, variability and the state of the instance.)
-    fn check_settable(&self, v: &Var) -> FmiResult<()> {
+    fn check_settable(&self, v: &Var, value: Value) -> FmiResult<()> {
         let mode = self.core.mode;
         match v.causality {
+            // a discrete input changes only in event mode; its own value again is no change
+            // (fmpy's CVode root function sets every input at every call)
+            Causality::Input
+                if mode == ModelState::ContinuousTimeMode
+                    && v.variability != Variability::Continuous
+                    && v.get(&self.core.data) != value =>
+            {
+                Err(Failure::error(format!(
+                    "{} is a {} input: it can change in event mode, not in continuous-time mode",
+                    v.name,
+                    v.variability.as_str()
+                )))
+            }
             Causality::Input => Ok(()),
             Causality::Parameter => match (v.variability, mode) {
                 (_, ModelState::Instantiated | ModelState::InitializationMode) => Ok(()),
-                (Variability::Tunable, ModelState::StepComplete) => Ok(()),
+                (Variability::Tunable, ModelState::StepComplete | ModelState::EventMode) => Ok(()),
                 _ => Err(Failure::error(format!(
                     "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode (state: {})",
                     v.name,
@@ -349,7 +379,7 @@ impl Instance {
     pub fn set(&mut self, vrs: &[u32], kind: Kind, value: impl Fn(usize) -> Value) -> FmiResult {
         for (i, &vr) in vrs.iter().enumerate() {
             let v = Self::lookup(vr, kind)?;
-            self.check_settable(v)?;
+            self.check_settable(v, value(i))?;
             v.check(value(i)).map_err(|m| Failure::error(format!("value refused: {m}")))?;
         }
         for (i, &vr) in vrs.iter().enumerate() {

@@ -1,4 +1,4 @@
-//! The FMI 2.0 Co-Simulation layer: the C API, the state machine, logging and the one
+//! The FMI 2.0 Co-Simulation and Model Exchange layer: the C API, the state machine, logging and the one
 //! variable table from which both `modelDescription.xml` and the value-reference dispatch
 //! are produced. It maps the API onto the model and holds no physics.
 //!
@@ -10,7 +10,8 @@
 //! * [`registry`] — the handles of instances and FMU states, checked before every use;
 //! * [`snapshot`] — saved and serialized FMU states;
 //! * [`stepping`] — the work bound of one `fmi2DoStep` and the canonical step length;
-//! * [`export`] — the 34 `extern "C"` functions, each a thin wrapper.
+//! * [`me`] — Model Exchange: states, derivatives, event indicators, the discrete update;
+//! * [`export`] — the 44 `extern "C"` functions, each a thin wrapper.
 //!
 //! # The GUID
 //! [`guid`] is derived from the variable table and is the same in `modelDescription.xml`
@@ -27,6 +28,7 @@ pub mod estimate_log;
 pub mod export;
 pub mod instance;
 pub mod logging;
+pub mod me;
 pub mod registry;
 pub mod preset;
 pub mod snapshot;
@@ -40,7 +42,7 @@ pub mod xml;
 
 pub use export::*;
 pub use instance::Instance;
-pub use state::{allowed, Function, ModelState};
+pub use state::{allowed, Function, Interface, ModelState};
 pub use types::Status;
 
 use variables::{Value, VARIABLES};

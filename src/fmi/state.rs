@@ -1,9 +1,16 @@
-//! The state machine of an FMI 2.0 Co-Simulation slave (FMI 2.0.4 §4.2.4, "State Machine of
-//! Calling Sequence from Master to Slave") as one enum of states and one table of the states
-//! in which each function may be called. Every entry point consults [`allowed`] first; the
-//! table rows are those of the standard (the same masks as the Modelica Reference-FMUs'
-//! `fmi2Functions.c`), with one documented extension: `fmi2FreeInstance` is also accepted
-//! in the `Fatal` state, so that a host can always release the memory.
+//! The state machines of an FMI 2.0 Co-Simulation slave (FMI 2.0.4 §4.2.4, "State Machine of
+//! Calling Sequence from Master to Slave") and of a Model Exchange model (§3.2.3, "State
+//! Machine of Calling Sequence"), as one enum of states and one table of the states in which
+//! each function may be called. The two machines share Instantiated, InitializationMode,
+//! Terminated, Error and Fatal; a Co-Simulation instance never enters EventMode or
+//! ContinuousTimeMode, a Model Exchange instance never stepComplete and its kin, and
+//! [`Function::interface`] says which interface a function belongs to (the entry points refuse
+//! a function of the other one). Every entry point consults [`allowed`] first; the table rows
+//! are those of the standard (the same masks as the Modelica Reference-FMUs'
+//! `fmi2Functions.c`), with two documented extensions: `fmi2FreeInstance` is also accepted
+//! in the `Fatal` state, so that a host can always release the memory, and `fmi2SetInteger` /
+//! `fmi2SetBoolean` in continuous-time mode, where a discrete input may only be set to the
+//! value it has (fmpy's CVode root function sets every input at every call).
 
 /// The states of a slave instance (`StartAndEnd` is "no instance": `fmi2Instantiate` is
 /// the only function that does not take one).
@@ -29,6 +36,12 @@ pub enum ModelState {
     Error,
     /// A call returned `fmi2Fatal`.
     Fatal,
+    /// Model Exchange: event mode (after `fmi2ExitInitializationMode` and
+    /// `fmi2EnterEventMode`): the discrete state is updated by `fmi2NewDiscreteStates`.
+    EventMode,
+    /// Model Exchange: continuous-time mode (after `fmi2EnterContinuousTimeMode`): the host
+    /// integrates the continuous states.
+    ContinuousTimeMode,
 }
 
 impl ModelState {
@@ -45,6 +58,8 @@ impl ModelState {
             ModelState::Terminated => "terminated",
             ModelState::Error => "error",
             ModelState::Fatal => "fatal",
+            ModelState::EventMode => "eventMode",
+            ModelState::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 
@@ -61,6 +76,8 @@ impl ModelState {
             ModelState::Terminated => 7,
             ModelState::Error => 8,
             ModelState::Fatal => 9,
+            ModelState::EventMode => 10,
+            ModelState::ContinuousTimeMode => 11,
         }
     }
 
@@ -71,7 +88,7 @@ impl ModelState {
 }
 
 /// Every state, in the order of the standard's table columns.
-pub const ALL_STATES: [ModelState; 10] = [
+pub const ALL_STATES: [ModelState; 12] = [
     ModelState::StartAndEnd,
     ModelState::Instantiated,
     ModelState::InitializationMode,
@@ -82,21 +99,23 @@ pub const ALL_STATES: [ModelState; 10] = [
     ModelState::Terminated,
     ModelState::Error,
     ModelState::Fatal,
+    ModelState::EventMode,
+    ModelState::ContinuousTimeMode,
 ];
 
 /// Declares [`Function`], [`ALL_FUNCTIONS`] and [`Function::name`] from one list, so that the
 /// three cannot disagree.
 macro_rules! functions {
     ($($v:ident => $c:literal),+ $(,)?) => {
-        /// The FMI 2.0 common and Co-Simulation functions.
+        /// The FMI 2.0 common, Co-Simulation and Model Exchange functions.
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
         #[allow(missing_docs)]
         pub enum Function {
             $($v),+
         }
 
-        /// All 34 functions.
-        pub const ALL_FUNCTIONS: [Function; 34] = [$(Function::$v),+];
+        /// All 44 functions.
+        pub const ALL_FUNCTIONS: [Function; 44] = [$(Function::$v),+];
 
         impl Function {
             /// The C name (`fmi2DoStep`, …).
@@ -144,6 +163,63 @@ functions! {
     GetIntegerStatus => "fmi2GetIntegerStatus",
     GetBooleanStatus => "fmi2GetBooleanStatus",
     GetStringStatus => "fmi2GetStringStatus",
+    EnterEventMode => "fmi2EnterEventMode",
+    NewDiscreteStates => "fmi2NewDiscreteStates",
+    EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+    CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+    SetTime => "fmi2SetTime",
+    SetContinuousStates => "fmi2SetContinuousStates",
+    GetDerivatives => "fmi2GetDerivatives",
+    GetEventIndicators => "fmi2GetEventIndicators",
+    GetContinuousStates => "fmi2GetContinuousStates",
+    GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+}
+
+/// The interface a function belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Interface {
+    /// Both (`fmi2Instantiate`, the getters and setters, the FMU state …).
+    Common,
+    /// Co-Simulation only (`fmi2DoStep`, the status inquiries, the input and output derivatives).
+    CoSimulation,
+    /// Model Exchange only (`fmi2SetTime`, `fmi2GetDerivatives` …).
+    ModelExchange,
+}
+
+impl Interface {
+    /// The standard's element name (`CoSimulation`, `ModelExchange`); "common" for both.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::Common => "common",
+            Interface::CoSimulation => "CoSimulation",
+            Interface::ModelExchange => "ModelExchange",
+        }
+    }
+
+    /// May an instance of this interface be in state `s`? (Each machine's own states.)
+    pub fn admits(self, s: ModelState) -> bool {
+        use ModelState::*;
+        match s {
+            EventMode | ContinuousTimeMode => self == Interface::ModelExchange,
+            StepComplete | StepInProgress | StepFailed | StepCanceled => self == Interface::CoSimulation,
+            _ => true,
+        }
+    }
+}
+
+impl Function {
+    /// The interface of the function.
+    pub fn interface(self) -> Interface {
+        use Function::*;
+        match self {
+            SetRealInputDerivatives | GetRealOutputDerivatives | DoStep | CancelStep | GetStatus | GetRealStatus
+            | GetIntegerStatus | GetBooleanStatus | GetStringStatus => Interface::CoSimulation,
+            EnterEventMode | NewDiscreteStates | EnterContinuousTimeMode | CompletedIntegratorStep | SetTime
+            | SetContinuousStates | GetDerivatives | GetEventIndicators | GetContinuousStates
+            | GetNominalsOfContinuousStates => Interface::ModelExchange,
+            _ => Interface::Common,
+        }
+    }
 }
 
 // Bit masks over the states, one bit per state (the columns of the standard's table).
@@ -157,6 +233,8 @@ const CANCELED: u16 = 1 << 6;
 const TERMINATED: u16 = 1 << 7;
 const ERROR: u16 = 1 << 8;
 const FATAL: u16 = 1 << 9;
+const EVENT: u16 = 1 << 10;
+const CONT: u16 = 1 << 11;
 
 fn bit(s: ModelState) -> u16 {
     match s {
@@ -170,18 +248,22 @@ fn bit(s: ModelState) -> u16 {
         ModelState::Terminated => TERMINATED,
         ModelState::Error => ERROR,
         ModelState::Fatal => FATAL,
+        ModelState::EventMode => EVENT,
+        ModelState::ContinuousTimeMode => CONT,
     }
 }
 
 /// The row of the standard's table for `f`: the states in which `f` may be called.
 fn mask(f: Function) -> u16 {
     use Function::*;
-    // The states of an initialized slave that are not "in progress".
+    // The states of an initialized slave that are not "in progress", and of an initialized model.
     const SLAVE_INITIALIZED: u16 = COMPLETE | FAILED | CANCELED | TERMINATED;
+    const MODEL: u16 = EVENT | CONT;
     match f {
         GetTypesPlatform | GetVersion => START
             | INST
             | INIT
+            | MODEL
             | COMPLETE
             | IN_PROGRESS
             | FAILED
@@ -189,19 +271,24 @@ fn mask(f: Function) -> u16 {
             | TERMINATED
             | ERROR
             | FATAL,
-        SetDebugLogging => INST | INIT | COMPLETE | IN_PROGRESS | FAILED | CANCELED | TERMINATED | ERROR,
+        SetDebugLogging => INST | INIT | MODEL | COMPLETE | IN_PROGRESS | FAILED | CANCELED | TERMINATED | ERROR,
         Instantiate => START,
         // Extension: Fatal too, so that the memory can always be released.
-        FreeInstance => INST | INIT | SLAVE_INITIALIZED | ERROR | FATAL,
+        FreeInstance => INST | INIT | MODEL | SLAVE_INITIALIZED | ERROR | FATAL,
         SetupExperiment | EnterInitializationMode => INST,
         ExitInitializationMode => INIT,
-        Terminate => COMPLETE | FAILED,
-        Reset => INST | INIT | SLAVE_INITIALIZED | ERROR,
-        GetReal | GetInteger | GetBoolean | GetString => INIT | SLAVE_INITIALIZED | ERROR,
-        SetReal | SetInteger | SetBoolean | SetString => INST | INIT | COMPLETE,
+        Terminate => MODEL | COMPLETE | FAILED,
+        Reset => INST | INIT | MODEL | SLAVE_INITIALIZED | ERROR,
+        GetReal | GetInteger | GetBoolean | GetString => INIT | MODEL | SLAVE_INITIALIZED | ERROR,
+        // continuous-time mode: the standard's table has SetReal for continuous inputs only and
+        // no SetInteger/SetBoolean; extension: a discrete input set to its own value there is
+        // accepted as no change, a change refused (`Instance::check_settable`), because fmpy's
+        // CVode root function sets every input at every call
+        SetReal | SetInteger | SetBoolean => INST | INIT | MODEL | COMPLETE,
+        SetString => INST | INIT | EVENT | COMPLETE,
         GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate
-        | DeSerializeFMUstate => INST | INIT | SLAVE_INITIALIZED | ERROR,
-        GetDirectionalDerivative => INIT | SLAVE_INITIALIZED | ERROR,
+        | DeSerializeFMUstate => INST | INIT | MODEL | SLAVE_INITIALIZED | ERROR,
+        GetDirectionalDerivative => INIT | MODEL | SLAVE_INITIALIZED | ERROR,
         SetRealInputDerivatives => INST | INIT | COMPLETE,
         GetRealOutputDerivatives => SLAVE_INITIALIZED | ERROR,
         DoStep => COMPLETE,
@@ -209,6 +296,13 @@ fn mask(f: Function) -> u16 {
         GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
             COMPLETE | IN_PROGRESS | FAILED | TERMINATED
         }
+        EnterEventMode => MODEL,
+        NewDiscreteStates | EnterContinuousTimeMode => EVENT,
+        CompletedIntegratorStep | SetContinuousStates => CONT,
+        SetTime => MODEL,
+        GetEventIndicators | GetContinuousStates => INIT | MODEL | TERMINATED | ERROR,
+        GetDerivatives => MODEL | TERMINATED | ERROR,
+        GetNominalsOfContinuousStates => INST | MODEL | TERMINATED | ERROR,
     }
 }
 
@@ -227,7 +321,7 @@ mod tests {
             assert_eq!(ModelState::from_code(s.code()), Some(*s));
             assert_eq!(s.code() as usize, i);
         }
-        assert_eq!(ModelState::from_code(10), None);
+        assert_eq!(ModelState::from_code(12), None);
     }
 
     #[test]
@@ -235,7 +329,7 @@ mod tests {
         let mut names: Vec<&str> = ALL_FUNCTIONS.iter().map(|f| f.name()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), 34);
+        assert_eq!(names.len(), 44);
         assert!(names.iter().all(|n| n.starts_with("fmi2")));
     }
 
@@ -247,17 +341,17 @@ mod tests {
         // DoStep only in stepComplete.
         let do_step: Vec<ModelState> = ALL_STATES.iter().copied().filter(|s| allowed(DoStep, *s)).collect();
         assert_eq!(do_step, vec![StepComplete]);
-        // Setters: instantiated, initializationMode, stepComplete.
+        // Setters: instantiated, initializationMode, stepComplete (and Model Exchange's modes).
         let set: Vec<ModelState> = ALL_STATES.iter().copied().filter(|s| allowed(SetReal, *s)).collect();
-        assert_eq!(set, vec![Instantiated, InitializationMode, StepComplete]);
+        assert_eq!(set, vec![Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode]);
         // Getters: not in instantiated, not in stepInProgress, yes in error.
         assert!(!allowed(GetReal, Instantiated));
         assert!(!allowed(GetReal, StepInProgress));
         assert!(allowed(GetReal, Error));
         assert!(!allowed(GetReal, Fatal));
-        // Terminate: stepComplete and stepFailed only.
+        // Terminate: stepComplete and stepFailed only (and Model Exchange's two modes).
         let term: Vec<ModelState> = ALL_STATES.iter().copied().filter(|s| allowed(Terminate, *s)).collect();
-        assert_eq!(term, vec![StepComplete, StepFailed]);
+        assert_eq!(term, vec![StepComplete, StepFailed, EventMode, ContinuousTimeMode]);
         // After Fatal only FreeInstance (and the two instance-free inquiries).
         let in_fatal: Vec<Function> = ALL_FUNCTIONS.iter().copied().filter(|f| allowed(*f, Fatal)).collect();
         assert_eq!(in_fatal, vec![GetTypesPlatform, GetVersion, FreeInstance]);
@@ -274,5 +368,34 @@ mod tests {
         // Instantiate needs no instance.
         assert!(allowed(Instantiate, StartAndEnd));
         assert!(!allowed(Instantiate, Instantiated));
+    }
+
+    /// The Model Exchange rows, cell by cell against the standard's table (FMI 2.0.4 §3.2.3).
+    #[test]
+    fn model_exchange_rows_match_the_standard() {
+        use Function::*;
+        use ModelState::*;
+        let states = |f: Function| -> Vec<ModelState> { ALL_STATES.iter().copied().filter(|s| allowed(f, *s)).collect() };
+        assert_eq!(states(SetTime), vec![EventMode, ContinuousTimeMode]);
+        assert_eq!(states(SetContinuousStates), vec![ContinuousTimeMode]);
+        assert_eq!(states(CompletedIntegratorStep), vec![ContinuousTimeMode]);
+        assert_eq!(states(NewDiscreteStates), vec![EventMode]);
+        assert_eq!(states(EnterContinuousTimeMode), vec![EventMode]);
+        assert_eq!(states(EnterEventMode), vec![EventMode, ContinuousTimeMode]);
+        assert_eq!(states(GetDerivatives), vec![Terminated, Error, EventMode, ContinuousTimeMode]);
+        assert_eq!(states(GetEventIndicators), vec![InitializationMode, Terminated, Error, EventMode, ContinuousTimeMode]);
+        assert_eq!(states(GetNominalsOfContinuousStates), vec![Instantiated, Terminated, Error, EventMode, ContinuousTimeMode]);
+        // discrete inputs not in continuous-time mode, Real ones (continuous inputs) there too
+        assert!(!allowed(SetString, ContinuousTimeMode) && allowed(SetInteger, EventMode));
+        assert!(allowed(SetReal, ContinuousTimeMode));
+        assert!(allowed(Terminate, EventMode) && allowed(Terminate, ContinuousTimeMode));
+        // the interfaces: each machine's own states and functions
+        assert_eq!(DoStep.interface(), Interface::CoSimulation);
+        assert_eq!(GetDerivatives.interface(), Interface::ModelExchange);
+        assert_eq!(GetReal.interface(), Interface::Common);
+        assert!(!Interface::CoSimulation.admits(EventMode) && !Interface::ModelExchange.admits(StepComplete));
+        assert!(Interface::ModelExchange.admits(Terminated) && Interface::CoSimulation.admits(Error));
+        let me: Vec<Function> = ALL_FUNCTIONS.iter().copied().filter(|f| f.interface() == Interface::ModelExchange).collect();
+        assert_eq!(me.len(), 10);
     }
 }

@@ -78,8 +78,10 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
-/// `fmi2Type` value of Co-Simulation (`fmi2ModelExchange` = 0).
+/// `fmi2Type` value of Co-Simulation.
 pub const FMI2_CO_SIMULATION: c_int = 1;
+/// `fmi2Type` value of Model Exchange.
+pub const FMI2_MODEL_EXCHANGE: c_int = 0;
 
 /// The status of a call (`fmi2Status`), ordered from best to worst.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]

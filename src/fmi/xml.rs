@@ -81,7 +81,11 @@ fn write_variable(w: &mut W, v: &Var) -> std::io::Result<()> {
     let min = v.min.map(|m| if v.kind() == Kind::Integer { (m as i64).to_string() } else { real_str(m) });
     let max = v.max.map(|m| if v.kind() == Kind::Integer { (m as i64).to_string() } else { real_str(m) });
     let start_value = v.start().map(value_str);
+    let derivative = v.derivative_of.and_then(index_of).map(|i| (i + 1).to_string());
     let mut t: Vec<(&str, &str)> = Vec::new();
+    if let Some(d) = &derivative {
+        t.push(("derivative", d));
+    }
     if let Some(u) = v.unit {
         t.push(("unit", u));
     }
@@ -101,12 +105,24 @@ fn write_variable(w: &mut W, v: &Var) -> std::io::Result<()> {
     end(w, "ScalarVariable")
 }
 
-/// Is `v` an InitialUnknown of a Co-Simulation FMU (FMI 2.0 §2.2.8): an output with
-/// initial approx or calculated, or a calculated parameter. (No continuous states are
-/// exposed, so no state or derivative enters.)
+/// The 0-based position in ModelVariables of the variable with value reference `vr`.
+fn index_of(vr: u32) -> Option<usize> {
+    VARIABLES.iter().position(|v| v.vr == vr)
+}
+
+/// Is `v` a continuous state (the state of a derivative row)?
+pub fn is_state(v: &Var) -> bool {
+    VARIABLES.iter().any(|d| d.derivative_of == Some(v.vr))
+}
+
+/// Is `v` an InitialUnknown (FMI 2.0 §2.2.8): an output with initial approx or calculated, a
+/// calculated parameter, or a continuous state or state derivative with initial approx or
+/// calculated (all of them here: the initialization computes the state).
 pub fn is_initial_unknown(v: &Var) -> bool {
-    (v.causality == Causality::Output && matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated) | None))
+    let computed = matches!(v.initial, Some(Initial::Approx) | Some(Initial::Calculated) | None);
+    (v.causality == Causality::Output && computed)
         || v.causality == Causality::CalculatedParameter
+        || ((v.derivative_of.is_some() || is_state(v)) && computed)
 }
 
 /// The whole `modelDescription.xml`.
@@ -123,6 +139,7 @@ fn write_model_description() -> std::io::Result<String> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let guid = guid();
     let version = env!("CARGO_PKG_VERSION");
+    let n_events = crate::model::plant::events::N.to_string();
     start(
         &mut w,
         "fmiModelDescription",
@@ -139,7 +156,21 @@ fn write_model_description() -> std::io::Result<String> {
             ("license", "MIT"),
             ("generationTool", "electric-ship write-model-description"),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
+            ("numberOfEventIndicators", &n_events),
+        ],
+    )?;
+    empty(
+        &mut w,
+        "ModelExchange",
+        &[
+            ("modelIdentifier", MODEL_IDENTIFIER),
+            ("needsExecutionTool", "false"),
+            ("completedIntegratorStepNotNeeded", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
         ],
     )?;
     empty(
@@ -207,6 +238,18 @@ fn write_model_description() -> std::io::Result<String> {
         empty(&mut w, "Unknown", &[("index", &idx)])?;
     }
     end(&mut w, "Outputs")?;
+    // The state derivatives, in the order of the states (their `derivative=` rows). No
+    // `dependencies`: a derivative may depend on every state and input (the standard's
+    // meaning of an absent attribute).
+    let derivatives: Vec<usize> = (0..VARIABLES.len()).filter(|i| VARIABLES[*i].derivative_of.is_some()).collect();
+    if !derivatives.is_empty() {
+        start(&mut w, "Derivatives", &[])?;
+        for i in &derivatives {
+            let idx = (i + 1).to_string();
+            empty(&mut w, "Unknown", &[("index", &idx)])?;
+        }
+        end(&mut w, "Derivatives")?;
+    }
     let initial: Vec<usize> = (0..VARIABLES.len()).filter(|i| is_initial_unknown(&VARIABLES[*i])).collect();
     if !initial.is_empty() {
         start(&mut w, "InitialUnknowns", &[])?;
@@ -238,6 +281,7 @@ pub fn variables_markdown() -> String {
         (Causality::Output, "Outputs"),
         (Causality::Parameter, "Parameters"),
         (Causality::CalculatedParameter, "Calculated parameters"),
+        (Causality::Local, "Continuous states and their derivatives (what a Model Exchange host integrates)"),
     ];
     for (c, title) in sections {
         s.push_str(&format!("\n## {title}\n\n| name | vr | type | unit | start | min | max | description |\n|---|---|---|---|---|---|---|---|\n"));

@@ -167,15 +167,15 @@ def test_wrong_guid_is_refused(new_sim):
     assert not sim.slave.component
 
 
-def test_model_exchange_is_refused(new_sim, unzip_dir):
-    """The FMU is Co-Simulation only."""
+def test_both_interfaces_instantiate_and_no_other(new_sim, unzip_dir):
+    """Model Exchange and Co-Simulation instantiate from the one binary; another fmuType is refused."""
     sim = new_sim(instantiate=False)
     from fmpy.fmi2 import defaultCallbacks
     from ctypes import byref
     from pathlib import Path
 
     resources = Path(unzip_dir, "resources").as_uri().encode()
-    for kind, expect_null in [(fmi2ModelExchange, True), (fmi2CoSimulation, False)]:
+    for kind, expect_null in [(fmi2ModelExchange, False), (fmi2CoSimulation, False), (2, True)]:
         component = sim.slave.fmi2Instantiate(b"es", kind, sim.slave.guid.encode(), resources,
                                               byref(defaultCallbacks), 0, 0)
         assert (not component) == expect_null, kind

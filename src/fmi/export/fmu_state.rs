@@ -156,6 +156,13 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let bytes = unsafe { in_slice(serializedState as *const u8, size, "serializedState[]")? };
         let core = snapshot::deserialize(bytes, &guid())
             .map_err(|m| Failure::error(format!("serialized state refused: {m}")))?;
+        if !inst.interface.admits(core.mode) {
+            return Err(Failure::error(format!(
+                "serialized state refused: it is in state {}, which a {} instance never enters",
+                core.mode.name(),
+                inst.interface.name()
+            )));
+        }
         // SAFETY: as above.
         unsafe { store_state(inst, FMUstate, core, "FMUstate") }
     })

@@ -46,6 +46,9 @@ pub struct Data {
     /// The hull coefficients in use behind `effective.*`, evaluated once per change of the
     /// parameters they depend on (`effective.rs`).
     pub effective: effective::Cache,
+    /// The continuous state and its derivatives behind `state.*` and `der(state.*)`, in the
+    /// units of the table (`states.rs`), computed with the outputs.
+    pub states: states::StateValues,
 }
 
 impl Default for Data {
@@ -61,6 +64,7 @@ impl Default for Data {
             inputs: Inputs::default(),
             outputs: Outputs::default(),
             effective: effective::Cache::default(),
+            states: states::StateValues::default(),
         }
     }
 }
@@ -255,6 +259,8 @@ pub struct Var {
     pub max: Option<f64>,
     /// Description.
     pub description: &'static str,
+    /// The value reference of the state this variable is the derivative of (`derivative=`).
+    pub derivative_of: Option<u32>,
 }
 
 impl std::fmt::Debug for Var {
@@ -285,6 +291,7 @@ impl Var {
             min: None,
             max: None,
             description: "",
+            derivative_of: None,
         }
     }
     /// Sets the unit.
@@ -310,6 +317,11 @@ impl Var {
     /// Sets the description.
     pub const fn desc(mut self, description: &'static str) -> Var {
         self.description = description;
+        self
+    }
+    /// Makes this the derivative of the state with value reference `state_vr`.
+    pub const fn derivative(mut self, state_vr: u32) -> Var {
+        self.derivative_of = Some(state_vr);
         self
     }
 
@@ -403,6 +415,7 @@ impl Var {
 
 // The table itself, the unit definitions and the cache behind `effective.*`, each in its own file.
 pub mod effective;
+pub mod states;
 mod table;
 mod units;
 pub use table::VARIABLES;

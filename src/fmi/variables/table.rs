@@ -93,6 +93,23 @@ macro_rules! output_bool {
     };
 }
 
+/// A continuous state of the model (`states.rs`): local, continuous, calculated.
+macro_rules! state_real {
+    ($vr:literal, $name:literal, $i:literal) => {
+        Var::new($vr, $name, Access::Real { get: |d| d.states.x[$i], set: None },
+            Causality::Local, Variability::Continuous, Some(Initial::Calculated))
+    };
+}
+/// The derivative of the state `$name` with value reference `$state` (`states.rs`).
+macro_rules! der_real {
+    ($vr:literal, $state:literal, $name:literal, $i:literal) => {
+        Var::new($vr, concat!("der(", $name, ")"), Access::Real { get: |d| d.states.dx[$i], set: None },
+            Causality::Local, Variability::Continuous, Some(Initial::Calculated))
+        .derivative($state)
+        .desc(concat!("Time derivative of ", $name))
+    };
+}
+
 /// The value in use of an estimated hull coefficient (calculated parameter, docs/mmg.md §5):
 /// the parameter itself, or its estimate from the particulars when `hull.estimate` is true
 /// and the user has not set it; read from the cache of the coefficients in use
@@ -698,6 +715,57 @@ pub const VARIABLES: &[Var] = &[
     param_bool!(19022, "solver.stiff_pi_control", solver_stiff_pi_control).desc("PI step-size control of ROS34PW2 (solver.method = 1); default false: the I law, which takes fewer steps where accuracy limits the step (docs/model.md section 16.3)"),
     // ---- inputs: external grid's capacity (19800–19899) ----
     input_real!(19800, "grid.P_available", inputs.grid_p_available_w).unit("W").min(0.0).desc("External grid: active power its online generator sets can give the ship's loads (W: their rating less the grid's other loads), from the grid model's power management; the ship's PMS limits the propulsion to pms.P_limit of it (0 = not given: no limit; used when grid.external)"),
+    // ---- continuous states (20000–20099) and their derivatives (20100–20199): what a Model Exchange host integrates (states.rs) ----
+    state_real!(20000, "state.genset.omega_D", 0).unit("1").desc("Generator sets (one aggregate): engine speed, per unit of rated speed (omega_D)"),
+    state_real!(20001, "state.genset.xi_D", 1).unit("1").desc("Generator sets: fuel rack, per unit of the rated engine torque (xi_D)"),
+    state_real!(20002, "state.genset.y_is", 2).unit("1").desc("Generator sets: isodromic feedback of the speed governor, per unit speed (y_is)"),
+    state_real!(20003, "state.genset.Eq1", 3).unit("1").desc("Generator sets: transient EMF E'_q, per unit of rated voltage"),
+    state_real!(20004, "state.genset.E_fd", 4).unit("1").desc("Generator sets: exciter field voltage E_fd, per unit of the air-gap-line field"),
+    state_real!(20005, "state.genset.x_avr", 5).unit("1").desc("Generator sets: AVR integrator, per unit field voltage (0 with a P-only AVR)"),
+    state_real!(20006, "state.propulsion[1].alpha", 6).unit("1").desc("Converter 1 output frequency alpha, per unit of rated frequency"),
+    state_real!(20007, "state.propulsion[2].alpha", 7).unit("1").desc("Converter 2 output frequency alpha, per unit of rated frequency"),
+    state_real!(20008, "state.propulsion[1].omega_M", 8).unit("1").desc("Propulsion motor 1 speed, per unit of rated motor speed"),
+    state_real!(20009, "state.propulsion[2].omega_M", 9).unit("1").desc("Propulsion motor 2 speed, per unit of rated motor speed"),
+    state_real!(20010, "state.propulsion[1].azimuth", 10).unit("rad").desc("Pod 1 azimuth"),
+    state_real!(20011, "state.propulsion[2].azimuth", 11).unit("rad").desc("Pod 2 azimuth"),
+    state_real!(20012, "state.bowThruster.gamma", 12).unit("1").desc("Bow thruster soft-starter voltage ratio"),
+    state_real!(20013, "state.sternThruster.gamma", 13).unit("1").desc("Stern thruster soft-starter voltage ratio"),
+    state_real!(20014, "state.bowThruster.pitch", 14).unit("1").desc("Bow thruster pitch ratio P/D, signed"),
+    state_real!(20015, "state.sternThruster.pitch", 15).unit("1").desc("Stern thruster pitch ratio P/D, signed"),
+    state_real!(20016, "state.bowThruster.omega", 16).unit("1").desc("Bow thruster motor speed, per unit of rated speed"),
+    state_real!(20017, "state.sternThruster.omega", 17).unit("1").desc("Stern thruster motor speed, per unit of rated speed"),
+    state_real!(20018, "state.rudder.delta", 18).unit("rad").desc("Rudder angle"),
+    state_real!(20019, "state.ship.u", 19).unit("m/s").desc("Hull velocity along the body x axis (the per-unit state times v0)"),
+    state_real!(20020, "state.ship.v", 20).unit("m/s").desc("Hull velocity along the body y axis (the per-unit state times v0)"),
+    state_real!(20021, "state.ship.r", 21).unit("rad/s").desc("Yaw rate (the per-unit state times v0/L)"),
+    state_real!(20022, "state.ship.x", 22).unit("m").desc("Track of G, earth-frame X (the per-unit state times L)"),
+    state_real!(20023, "state.ship.y", 23).unit("m").desc("Track of G, earth-frame Y (the per-unit state times L)"),
+    state_real!(20024, "state.ship.psi", 24).unit("rad").desc("Heading"),
+    der_real!(20100, 20000, "state.genset.omega_D", 0).unit("1/s"),
+    der_real!(20101, 20001, "state.genset.xi_D", 1).unit("1/s"),
+    der_real!(20102, 20002, "state.genset.y_is", 2).unit("1/s"),
+    der_real!(20103, 20003, "state.genset.Eq1", 3).unit("1/s"),
+    der_real!(20104, 20004, "state.genset.E_fd", 4).unit("1/s"),
+    der_real!(20105, 20005, "state.genset.x_avr", 5).unit("1/s"),
+    der_real!(20106, 20006, "state.propulsion[1].alpha", 6).unit("1/s"),
+    der_real!(20107, 20007, "state.propulsion[2].alpha", 7).unit("1/s"),
+    der_real!(20108, 20008, "state.propulsion[1].omega_M", 8).unit("1/s"),
+    der_real!(20109, 20009, "state.propulsion[2].omega_M", 9).unit("1/s"),
+    der_real!(20110, 20010, "state.propulsion[1].azimuth", 10).unit("rad/s"),
+    der_real!(20111, 20011, "state.propulsion[2].azimuth", 11).unit("rad/s"),
+    der_real!(20112, 20012, "state.bowThruster.gamma", 12).unit("1/s"),
+    der_real!(20113, 20013, "state.sternThruster.gamma", 13).unit("1/s"),
+    der_real!(20114, 20014, "state.bowThruster.pitch", 14).unit("1/s"),
+    der_real!(20115, 20015, "state.sternThruster.pitch", 15).unit("1/s"),
+    der_real!(20116, 20016, "state.bowThruster.omega", 16).unit("1/s"),
+    der_real!(20117, 20017, "state.sternThruster.omega", 17).unit("1/s"),
+    der_real!(20118, 20018, "state.rudder.delta", 18).unit("rad/s"),
+    der_real!(20119, 20019, "state.ship.u", 19).unit("m/s2"),
+    der_real!(20120, 20020, "state.ship.v", 20).unit("m/s2"),
+    der_real!(20121, 20021, "state.ship.r", 21).unit("rad/s2"),
+    der_real!(20122, 20022, "state.ship.x", 22).unit("m/s"),
+    der_real!(20123, 20023, "state.ship.y", 23).unit("m/s"),
+    der_real!(20124, 20024, "state.ship.psi", 24).unit("rad/s"),
 ];
 
 // The table is sorted by value reference, strictly: unique value references and binary

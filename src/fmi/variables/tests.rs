@@ -44,6 +44,7 @@ fn causality_variability_initial_are_legal() {
                 | (C::CalculatedParameter, V::Fixed | V::Tunable, Some(I::Calculated) | Some(I::Approx) | None)
                 | (C::Input, V::Discrete | V::Continuous, None)
                 | (C::Output, V::Discrete | V::Continuous, Some(_) | None)
+                | (C::Local, V::Continuous, Some(I::Calculated))
         );
         assert!(ok, "{}: illegal combination", v.name);
         if v.variability == V::Continuous {

@@ -75,6 +75,8 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "kg.m2", base: base(1, 2, 0, 0, 0), display: &[] },
     UnitDef { name: "kg/m3", base: base(1, -3, 0, 0, 0), display: &[] },
     UnitDef { name: "1/s", base: base(0, 0, -1, 0, 0), display: &[] },
+    UnitDef { name: "m/s2", base: base(0, 1, -2, 0, 0), display: &[] },
+    UnitDef { name: "rad/s2", base: base(0, 0, -2, 0, 1), display: &[] },
     UnitDef { name: "var", base: base(1, 2, -3, 0, 0), display: &[DisplayUnit { name: "kvar", factor: 1e-3 }] },
 ];
 

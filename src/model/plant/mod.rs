@@ -55,6 +55,8 @@ mod params;
 mod steady;
 mod switchgear;
 mod thrust;
+mod timed;
+pub use timed::N_SWITCHING;
 pub use steady::Steady;
 pub use params::{GridParams, Params, PlantParams, ShipParams};
 pub use external::{FRAME_BODY, FRAME_NED, PSI_MAX_RAD, R_MAX_RAD_S, U_MAX_M_S};
