@@ -322,7 +322,8 @@ impl Instance {
         let (mut needs_outputs, mut needs_effective) = (false, false);
         for &vr in vrs {
             let v = Self::lookup(vr, kind)?;
-            needs_outputs |= v.causality == Causality::Output;
+            // the outputs and, computed with them, the continuous state and its derivatives
+            needs_outputs |= matches!(v.causality, Causality::Output | Causality::Local);
             needs_effective |= v.causality == Causality::CalculatedParameter && v.name.starts_with(super::estimate_log::PREFIX);
         }
         if needs_outputs {
@@ -339,22 +340,9 @@ impl Instance {
     }
 
     /// May `v` be set now? (Causality, variability and the state of the instance.)
-    fn check_settable(&self, v: &Var, value: Value) -> FmiResult<()> {
+    fn check_settable(&self, v: &Var) -> FmiResult<()> {
         let mode = self.core.mode;
         match v.causality {
-            // a discrete input changes only in event mode; its own value again is no change
-            // (fmpy's CVode root function sets every input at every call)
-            Causality::Input
-                if mode == ModelState::ContinuousTimeMode
-                    && v.variability != Variability::Continuous
-                    && v.get(&self.core.data) != value =>
-            {
-                Err(Failure::error(format!(
-                    "{} is a {} input: it can change in event mode, not in continuous-time mode",
-                    v.name,
-                    v.variability.as_str()
-                )))
-            }
             Causality::Input => Ok(()),
             Causality::Parameter => match (v.variability, mode) {
                 (_, ModelState::Instantiated | ModelState::InitializationMode) => Ok(()),
@@ -379,11 +367,16 @@ impl Instance {
     pub fn set(&mut self, vrs: &[u32], kind: Kind, value: impl Fn(usize) -> Value) -> FmiResult {
         for (i, &vr) in vrs.iter().enumerate() {
             let v = Self::lookup(vr, kind)?;
-            self.check_settable(v, value(i))?;
+            self.check_settable(v)?;
             v.check(value(i)).map_err(|m| Failure::error(format!("value refused: {m}")))?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
             let v = Self::lookup(vr, kind)?;
+            if self.core.mode == ModelState::ContinuousTimeMode && v.variability == Variability::Discrete {
+                // Model Exchange: a discrete input changes at events (`me.rs`, "held inputs")
+                self.me_hold(v, value(i))?;
+                continue;
+            }
             if !v.set(&mut self.core.data, value(i)) {
                 return Err(Failure::error(format!("{} has no setter", v.name)));
             }

@@ -17,7 +17,9 @@
 //!   when it moved the state (a set joining the bus is averaged into the aggregate, a blackout
 //!   drops the soft starters), `newDiscreteStatesNeeded` while the switching still changes,
 //!   `nextEventTime` the next timer ([`Plant::next_timer`]: a relay's operate time, the
-//!   standby start-up delay, the PMS detection delay), never `terminateSimulation` (the
+//!   standby start-up delay, the PMS detection delay; one due within the time tolerance of
+//!   `fmi2SetTime`'s time, 1e-9 relative, is updated at once: a host lands on its own
+//!   rounding of the time event), never `terminateSimulation` (the
 //!   Co-Simulation path stops only when its own integration fails, which is the host's here);
 //! * `fmi2CompletedIntegratorStep` is `System::on_accepted` at an accepted step (the trackers
 //!   — extremes, quality of supply, energies, the maneuver — sample there as at the FMU's own
@@ -25,16 +27,27 @@
 //!   then the host has a state event to locate and the update waits for event mode. A
 //!   switching or state change the update still makes there is a step event
 //!   (`enterEventMode`).
+//!
+//! # Held inputs
+//! A discrete (Integer, Boolean) input changes at events: set in continuous-time mode to a
+//! value other than its own, the value is held and takes effect at the next
+//! `fmi2EnterEventMode` (logged once per continuous-time phase, category `logEvents`), set back
+//! to its own value the hold is dropped. The standard's table has no `fmi2SetInteger` or
+//! `fmi2SetBoolean` in continuous-time mode at all; fmpy's CVode root function sets every
+//! input at every call, at the times CVODE tries, also past a step of the input table, so the
+//! hold keeps a discrete input's step at the event where the host's table has it. A Real input
+//! (continuous) acts at once, its discrete consequences (a thruster start request …) at the
+//! next accepted point or event.
 
 use crate::model::plant::events;
 use crate::model::{Plant, N_STATES};
 use crate::numfmt::G;
 use crate::solver::{System, MAX_EVENTS};
 
-use super::instance::Instance;
+use super::instance::{time_tolerance, Instance};
 use super::state::ModelState;
 use super::types::{Failure, FmiResult, Status};
-use super::variables::states;
+use super::variables::{find, states, Value, Var};
 
 /// The Model Exchange part of the FMU state.
 #[derive(Clone, Copy, Debug)]
@@ -50,7 +63,15 @@ pub struct MeCore {
     /// `fmi2NewDiscreteStates` calls in this event mode (the event iteration is cut at
     /// [`MAX_ITERATIONS`]).
     pub iterations: u32,
+    /// Discrete inputs set in continuous-time mode, held for the next event mode (value
+    /// reference and value; see "Held inputs").
+    pub held: [Option<(u32, Value)>; MAX_HELD],
+    /// The hold was logged in this continuous-time phase.
+    pub held_logged: bool,
 }
+
+/// Most discrete inputs held at once (there are four).
+pub const MAX_HELD: usize = 8;
 
 /// Calls of `fmi2NewDiscreteStates` in one event mode after which `newDiscreteStatesNeeded`
 /// is false whatever the switching did (the discrete update iterates itself to a fixed point,
@@ -59,7 +80,14 @@ pub const MAX_ITERATIONS: u32 = 8;
 
 impl Default for MeCore {
     fn default() -> Self {
-        MeCore { g_ref: [0.0; MAX_EVENTS], g_ref_valid: false, values_changed: false, iterations: 0 }
+        MeCore {
+            g_ref: [0.0; MAX_EVENTS],
+            g_ref_valid: false,
+            values_changed: false,
+            iterations: 0,
+            held: [None; MAX_HELD],
+            held_logged: false,
+        }
     }
 }
 
@@ -191,8 +219,40 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// `fmi2EnterEventMode`.
+    /// A discrete input `v` set to `x` in continuous-time mode (see "Held inputs").
+    pub fn me_hold(&mut self, v: &Var, x: Value) -> FmiResult<()> {
+        let held = &mut self.core.me.held;
+        let slot = held.iter().position(|h| h.is_some_and(|(vr, _)| vr == v.vr));
+        if v.get(&self.core.data) == x {
+            if let Some(i) = slot {
+                held[i] = None;
+            }
+            return Ok(());
+        }
+        let i = slot
+            .or_else(|| held.iter().position(|h| h.is_none()))
+            .ok_or_else(|| Failure::error(format!("more than {MAX_HELD} discrete inputs held (internal limit)")))?;
+        held[i] = Some((v.vr, x));
+        if !self.core.me.held_logged {
+            self.core.me.held_logged = true;
+            self.log_event(&format!(
+                "{} = {x:?} set in continuous-time mode at t = {} s: a discrete input changes at events, held until fmi2EnterEventMode",
+                v.name,
+                G(self.core.time)
+            ));
+        }
+        Ok(())
+    }
+
+    /// `fmi2EnterEventMode`: the held discrete inputs take effect.
     pub fn me_enter_event_mode(&mut self) -> FmiResult {
+        for (vr, x) in std::mem::take(&mut self.core.me.held).into_iter().flatten() {
+            if let Some(v) = find(vr) {
+                v.set(&mut self.core.data, x);
+            }
+        }
+        self.core.me.held_logged = false;
+        self.core.outputs_valid = false;
         self.core.mode = ModelState::EventMode;
         self.core.me.iterations = 0;
         Ok(Status::Ok)
@@ -218,8 +278,19 @@ impl Instance {
         let mut y = y0;
         plant.set_inputs(inputs, t, &mut y);
         plant.on_accepted(t, &mut y);
+        // a timer due within the time tolerance of t is due now: a host's time event lands on
+        // its own rounding of nextEventTime (fmpy: a few units in the last place before it)
+        let mut next = plant.next_timer(t);
+        for _ in 0..MAX_ITERATIONS {
+            match next {
+                Some(te) if te - t <= time_tolerance(t) => {
+                    plant.on_accepted(te, &mut y);
+                    next = plant.next_timer(te);
+                }
+                _ => break,
+            }
+        }
         let switched = plant.switching() != before;
-        let next = plant.next_timer(t);
         let log = plant.take_events();
         self.log_model_events(&log);
         let values_changed = y.iter().zip(&y0).any(|(a, b)| a.to_bits() != b.to_bits()) || self.core.me.values_changed;
