@@ -268,3 +268,82 @@ fn an_fmu_state_round_trips_in_model_exchange() {
     let (mut e, mut t) = (0, 0);
     ok(unsafe { fmi2CompletedIntegratorStep(f.c, FMI2_TRUE, &mut e, &mut t) });
 }
+
+/// fmi2GetDirectionalDerivative (Model Exchange's `providesDirectionalDerivative="true"`): the
+/// model's own forward-difference Jacobian in the FMU's units, checked column by column and in
+/// a direction mixing all states against the host's central differences of fmi2GetDerivatives
+/// (in SI, independent increments), under way and turning; CS refuses.
+#[test]
+fn directional_derivatives_match_finite_differences() {
+    use electric_ship::fmi::variables::states::{DER_VR, STATE_VR};
+    let f = me();
+    // under way (the steady operating point at 5 m/s), pods turned 20 degrees, bow thruster on
+    ok(f.set_real(&["vessel.u_start"], &[5.0]));
+    ok(f.set_real(
+        &["propulsion[1].alpha_set", "propulsion[2].alpha_set", "propulsion[1].azimuth_set", "propulsion[2].azimuth_set", "bowThruster.gamma_set", "bowThruster.pitch_set"],
+        &[0.8, 0.8, 0.35, 0.35, 1.0, 1.0],
+    ));
+    start(&f);
+    let mut x = states(&f);
+    for k in 0..3000 {
+        rk4(&f, k as f64 * 1e-3, &mut x, 1e-3);
+    }
+    let t = 3.0;
+    let unknowns: Vec<u32> = (0..NX as u32).map(|i| DER_VR + i).collect();
+    let nominal = {
+        let mut n = vec![0.0; NX];
+        ok(unsafe { fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), NX) });
+        n
+    };
+    let central = |v: &[f64]| -> Vec<f64> {
+        // a relative increment of 1e-6 of each state's nominal along v
+        let e = 1e-6;
+        let xp: Vec<f64> = (0..NX).map(|i| x[i] + e * v[i]).collect();
+        let xm: Vec<f64> = (0..NX).map(|i| x[i] - e * v[i]).collect();
+        let (dp, dm) = (derivatives(&f, t, &xp), derivatives(&f, t, &xm));
+        let _ = derivatives(&f, t, &x);
+        (0..NX).map(|i| (dp[i] - dm[i]) / (2.0 * e)).collect()
+    };
+    let directional = |knowns: &[u32], dv: &[f64]| -> Vec<f64> {
+        let mut out = vec![0.0; NX];
+        ok(unsafe { fmi2GetDirectionalDerivative(f.c, unknowns.as_ptr(), NX, knowns.as_ptr(), knowns.len(), dv.as_ptr(), out.as_mut_ptr()) });
+        out
+    };
+    let mut worst = 0.0f64;
+    let mut at = (0, 0, 0.0, 0.0);
+    let mut directions: Vec<(Vec<u32>, Vec<f64>, Vec<f64>)> = (0..NX)
+        .map(|j| {
+            let mut v = vec![0.0; NX];
+            v[j] = nominal[j];
+            (vec![STATE_VR + j as u32], vec![nominal[j]], v)
+        })
+        .collect();
+    let mixed: Vec<f64> = (0..NX).map(|j| nominal[j] * (0.3 + 0.05 * j as f64) * if j % 2 == 0 { 1.0 } else { -1.0 }).collect();
+    directions.push(((0..NX as u32).map(|j| STATE_VR + j).collect(), mixed.clone(), mixed));
+    let runs: Vec<(Vec<f64>, Vec<f64>)> = directions.iter().map(|(k, dv, v)| (directional(k, dv), central(v))).collect();
+    // each row compared with its largest entry (the forward difference's rounding error of
+    // row i is that of f_i, the same in every column: √ε relative to the row's terms)
+    let row_scale: Vec<f64> = (0..NX).map(|i| runs[..NX].iter().map(|(_, b)| b[i].abs()).fold(1e-300, f64::max)).collect();
+    for (d, (a, b)) in runs.iter().enumerate() {
+        for i in 0..NX {
+            let e = (a[i] - b[i]).abs() / row_scale[i];
+            if e > worst {
+                worst = e;
+                at = (d, i, a[i], b[i]);
+            }
+        }
+    }
+    println!("directional derivatives vs central differences: largest difference {worst:.2e} of the row's largest entry (direction {}, row {}: {} vs {})", at.0, at.1, at.2, at.3);
+    assert!(worst < 1e-5, "{worst:e}");
+    // a known that is not a state, an unknown that is not a derivative: refused with the reason
+    let alpha = vr("propulsion[1].alpha_set");
+    let mut out = [0.0];
+    let s = unsafe { fmi2GetDirectionalDerivative(f.c, unknowns.as_ptr(), 1, &alpha, 1, &1.0, out.as_mut_ptr()) };
+    assert_eq!(s, ERROR);
+    assert!(f.last(Status::Error).contains("propulsion[1].alpha_set) is not a state"));
+    let cs = Fmu::new("cs");
+    cs.init();
+    let s = unsafe { fmi2GetDirectionalDerivative(cs.c, unknowns.as_ptr(), 1, &STATE_VR, 1, &1.0, out.as_mut_ptr()) };
+    assert_eq!(s, ERROR);
+    assert!(cs.last(Status::Error).contains("Model Exchange only"));
+}

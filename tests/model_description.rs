@@ -120,6 +120,7 @@ fn header_flags_and_default_experiment() {
     let me = elems.iter().find(|e| e.name == "ModelExchange").unwrap();
     assert_eq!(me.attrs["modelIdentifier"], "ElectricShip");
     assert_eq!(me.attrs["completedIntegratorStepNotNeeded"], "false");
+    assert_eq!(me.attrs["providesDirectionalDerivative"], "true");
     assert_eq!(root.attrs["numberOfEventIndicators"], electric_ship::model::plant::events::N.to_string());
     let order: Vec<&str> = elems.iter().map(|e| e.name.as_str()).filter(|n| *n == "ModelExchange" || *n == "CoSimulation").collect();
     assert_eq!(order, ["ModelExchange", "CoSimulation"], "the schema's order");

@@ -340,3 +340,42 @@ impl Instance {
         Ok((Status::Ok, moved || switched || flipped, false))
     }
 }
+
+impl Instance {
+    /// `fmi2GetDirectionalDerivative` (Model Exchange): `dv_unknown = J · dv_known` with
+    /// `J[i][j] = ∂der(state_i)/∂state_j`, the unknowns state derivatives and the knowns states
+    /// (value references of `der(state.*)` and `state.*`). `J` is the model's own forward-
+    /// difference Jacobian (`solver::fdjac::jacobian_fd`, the one the stiff option forms:
+    /// increments √ε·max(|y_j|, 1) of the per-unit state), in the FMU's units.
+    pub fn me_directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], dv_known: &[f64], dv_unknown: &mut [f64]) -> FmiResult {
+        if self.interface != super::state::Interface::ModelExchange {
+            return Err(Failure::error(
+                "directional derivatives are provided in Model Exchange only (CoSimulation: providesDirectionalDerivative=\"false\")",
+            ));
+        }
+        let index = |vr: u32, base: u32, what: &str| -> FmiResult<usize> {
+            vr.checked_sub(base).map(|i| i as usize).filter(|&i| i < N_STATES).ok_or_else(|| {
+                let name = find(vr).map_or("an unknown value reference", |v| v.name);
+                Failure::error(format!("value reference {vr} ({name}) is not {what}: the directional derivatives are those of the state derivatives der(state.*) with respect to the states state.*"))
+            })
+        };
+        let rows = unknowns.iter().map(|&vr| index(vr, states::DER_VR, "a state derivative")).collect::<FmiResult<Vec<_>>>()?;
+        let cols = knowns.iter().map(|&vr| index(vr, states::STATE_VR, "a state")).collect::<FmiResult<Vec<_>>>()?;
+        if let Some(j) = dv_known.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::error(format!("dvKnown[{j}] = {}: not a finite number", G(dv_known[j]))));
+        }
+        let (t, y) = (self.core.time, self.core.y);
+        let p = self.me_plant()?;
+        let k = states::scales(p.bases());
+        let mut f0 = [0.0; N_STATES];
+        p.rhs(t, &y, &mut f0).map_err(|m| Failure::error(format!("the right-hand side failed: {m}")))?;
+        let mut jac = [[0.0; N_STATES]; N_STATES];
+        let (mut f_t, mut n) = ([0.0; N_STATES], 0);
+        crate::solver::fdjac::jacobian_fd(&*p, t, &y, &f0, &mut jac, &mut f_t, &mut n)
+            .map_err(|m| Failure::error(format!("the Jacobian failed: {m}")))?;
+        for (o, &i) in dv_unknown.iter_mut().zip(&rows) {
+            *o = cols.iter().zip(dv_known).map(|(&j, &v)| jac[i][j] * k[i] / k[j] * v).sum();
+        }
+        Ok(Status::Ok)
+    }
+}

@@ -1,5 +1,6 @@
-//! The status inquiries of the C API (`fmi2CancelStep`, `fmi2Get*Status`) and the functions
-//! the FMU does not provide (the capability flags say so), each refusing with a log line.
+//! The status inquiries of the C API (`fmi2CancelStep`, `fmi2Get*Status`), the directional
+//! derivatives (Model Exchange's) and the functions the FMU does not provide (the capability
+//! flags say so), each refusing with a log line.
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
@@ -8,7 +9,7 @@ use libc::{c_int, size_t};
 use super::super::instance::Instance;
 use super::super::state::Function;
 use super::super::types::*;
-use super::with_instance;
+use super::{in_slice, out_slice, with_instance};
 
 /// `fmi2CancelStep`: allowed only while a step is pending, which never happens.
 #[no_mangle]
@@ -91,7 +92,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: c_int, value: 
 // ------------------------------------------------------------------------------------------
 // Not provided (the capability flags say so)
 
-/// `fmi2GetDirectionalDerivative`: not provided (`providesDirectionalDerivative="false"`).
+/// `fmi2GetDirectionalDerivative`: Model Exchange only, the state derivatives with respect to
+/// the states (`fmi/me.rs`); Co-Simulation refuses (`providesDirectionalDerivative="false"`
+/// there).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
@@ -102,10 +105,15 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
-    with_instance(c, Function::GetDirectionalDerivative, |_| {
-        Err(Failure::error("directional derivatives are not provided (providesDirectionalDerivative=\"false\")"))
-    })
+    unsafe {
+        with_instance(c, Function::GetDirectionalDerivative, |inst| {
+            let unknowns = in_slice(vUnknown_ref, nUnknown, "vUnknown_ref[]")?;
+            let knowns = in_slice(vKnown_ref, nKnown, "vKnown_ref[]")?;
+            let dv_known = in_slice(dvKnown, nKnown, "dvKnown[]")?;
+            let dv_unknown = out_slice(dvUnknown, nUnknown, "dvUnknown[]")?;
+            inst.me_directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+        })
+    }
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (`canInterpolateInputs="false"`).
