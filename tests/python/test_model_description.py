@@ -137,7 +137,8 @@ def test_fmi_version_and_identifiers(md):
     assert md.fmiVersion == "2.0"
     assert md.modelName == "ElectricShip"
     assert md.coSimulation is not None and md.coSimulation.modelIdentifier == "ElectricShip"
-    assert md.modelExchange is None
+    # Model Exchange from the same binary (docs/fmi-reference.md, "Model Exchange")
+    assert md.modelExchange is not None and md.modelExchange.modelIdentifier == "ElectricShip"
     assert md.variableNamingConvention == "structured"
     assert re.fullmatch(r"\{?[0-9a-fA-F]{8}-[0-9a-fA-F]{4}-[0-9a-fA-F]{4}-[0-9a-fA-F]{4}-"
                         r"[0-9a-fA-F]{12}\}?", md.guid), md.guid
