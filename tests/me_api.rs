@@ -130,24 +130,27 @@ fn a_host_integrator_gets_the_co_simulation_result() {
 }
 
 /// A trip command set in event mode opens set 2's breaker at the event (the discrete update of
-/// fmi2NewDiscreteStates); held in continuous-time mode, a change of a discrete input waits
-/// for the next event mode; the under-frequency relay's pick-up then runs a timer that
-/// fmi2NewDiscreteStates gives as the next time event.
+/// fmi2NewDiscreteStates); in continuous-time mode a change of a discrete input is not made
+/// (fmi2Warning, its own value fmi2OK); the under-frequency relay's pick-up then runs a timer
+/// that fmi2NewDiscreteStates gives as the next time event.
 #[test]
 fn a_trip_command_at_an_event_and_the_relay_timer_as_a_time_event() {
     let f = me();
     start(&f);
     let trip = vr("genset[2].trip_cmd");
-    // in continuous-time mode: held, not applied
-    ok(unsafe { fmi2SetBoolean(f.c, &trip, 1, &FMI2_TRUE) });
+    // in continuous-time mode: not changed
+    assert_eq!(unsafe { fmi2SetBoolean(f.c, &trip, 1, &FMI2_TRUE) }, WARNING);
+    assert!(f.last(Status::Warning).contains("genset[2].trip_cmd = Boolean(true) set in continuous-time mode at t = 0 s: a discrete input changes only in event mode; not changed"));
+    ok(unsafe { fmi2SetBoolean(f.c, &trip, 1, &FMI2_FALSE) });
     let mut b = FMI2_TRUE;
     ok(unsafe { fmi2GetBoolean(f.c, &trip, 1, &mut b) });
-    assert_eq!(b, FMI2_FALSE, "held until event mode");
+    assert_eq!(b, FMI2_FALSE);
     let x = states(&f);
     let _ = derivatives(&f, 1.0, &x);
     ok(unsafe { fmi2EnterEventMode(f.c) });
     ok(unsafe { fmi2GetBoolean(f.c, &trip, 1, &mut b) });
-    assert_eq!(b, FMI2_TRUE, "applied at fmi2EnterEventMode");
+    assert_eq!(b, FMI2_FALSE, "nothing was held over to event mode");
+    ok(unsafe { fmi2SetBoolean(f.c, &trip, 1, &FMI2_TRUE) });
     let info = new_discrete_states(&f);
     assert_eq!(info.newDiscreteStatesNeeded, FMI2_TRUE, "the switching changed: iterate");
     let info2 = new_discrete_states(&f);

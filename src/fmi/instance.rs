@@ -372,11 +372,12 @@ impl Instance {
             self.check_settable(v)?;
             v.check(value(i)).map_err(|m| Failure::error(format!("value refused: {m}")))?;
         }
+        let mut status = Status::Ok;
         for (i, &vr) in vrs.iter().enumerate() {
             let v = Self::lookup(vr, kind)?;
             if self.core.mode == ModelState::ContinuousTimeMode && v.variability == Variability::Discrete {
-                // Model Exchange: a discrete input changes at events (`me.rs`, "held inputs")
-                self.me_hold(v, value(i))?;
+                // Model Exchange: a discrete input changes in event mode (`me.rs`)
+                status = status.max(self.me_discrete_input_in_continuous_time(v, value(i)));
                 continue;
             }
             if !v.set(&mut self.core.data, value(i)) {
@@ -386,7 +387,7 @@ impl Instance {
         if !vrs.is_empty() {
             self.core.outputs_valid = false;
         }
-        Ok(Status::Ok)
+        Ok(status)
     }
 
     // ---------------------------------------------------------------- stepping

@@ -28,16 +28,17 @@
 //!   switching or state change the update still makes there is a step event
 //!   (`enterEventMode`).
 //!
-//! # Held inputs
-//! A discrete (Integer, Boolean) input changes at events: set in continuous-time mode to a
-//! value other than its own, the value is held and takes effect at the next
-//! `fmi2EnterEventMode` (logged once per continuous-time phase, category `logEvents`), set back
-//! to its own value the hold is dropped. The standard's table has no `fmi2SetInteger` or
-//! `fmi2SetBoolean` in continuous-time mode at all; fmpy's CVode root function sets every
-//! input at every call, at the times CVODE tries, also past a step of the input table, so the
-//! hold keeps a discrete input's step at the event where the host's table has it. A Real input
-//! (continuous) acts at once, its discrete consequences (a thruster start request …) at the
-//! next accepted point or event.
+//! # Discrete inputs in continuous-time mode
+//! A discrete (Integer, Boolean) input changes at events. The standard's table has no
+//! `fmi2SetInteger` or `fmi2SetBoolean` in continuous-time mode at all; fmpy's CVode root
+//! function sets every input at every call, at the times CVODE tries, also past a step of the
+//! input table (CVODE steps past its output time and interpolates back), and sets the input
+//! again in event mode after the event. So such a call is accepted, but a change it asks is
+//! not made: `fmi2Warning`, logged once per continuous-time phase (category
+//! `logStatusWarning`); setting the value it has is `fmi2OK`. Applying the change then, or at
+//! the next event, would move the step of the host's table before the event: to the state
+//! event CVODE found inside its overshooting step. A Real input (continuous) acts at once, its
+//! discrete consequences (a thruster start request …) at the next accepted point or event.
 
 use crate::model::plant::events;
 use crate::model::{Plant, N_STATES};
@@ -47,6 +48,7 @@ use crate::solver::{System, MAX_EVENTS};
 use super::instance::{time_tolerance, Instance};
 use super::state::ModelState;
 use super::types::{Failure, FmiResult, Status};
+use super::logging::LogCategory;
 use super::variables::{find, states, Value, Var};
 
 /// The Model Exchange part of the FMU state.
@@ -63,15 +65,9 @@ pub struct MeCore {
     /// `fmi2NewDiscreteStates` calls in this event mode (the event iteration is cut at
     /// [`MAX_ITERATIONS`]).
     pub iterations: u32,
-    /// Discrete inputs set in continuous-time mode, held for the next event mode (value
-    /// reference and value; see "Held inputs").
-    pub held: [Option<(u32, Value)>; MAX_HELD],
-    /// The hold was logged in this continuous-time phase.
-    pub held_logged: bool,
+    /// A discrete input's change was refused in this continuous-time phase (and logged).
+    pub ignored_logged: bool,
 }
-
-/// Most discrete inputs held at once (there are four).
-pub const MAX_HELD: usize = 8;
 
 /// Calls of `fmi2NewDiscreteStates` in one event mode after which `newDiscreteStatesNeeded`
 /// is false whatever the switching did (the discrete update iterates itself to a fixed point,
@@ -85,8 +81,7 @@ impl Default for MeCore {
             g_ref_valid: false,
             values_changed: false,
             iterations: 0,
-            held: [None; MAX_HELD],
-            held_logged: false,
+            ignored_logged: false,
         }
     }
 }
@@ -219,39 +214,30 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// A discrete input `v` set to `x` in continuous-time mode (see "Held inputs").
-    pub fn me_hold(&mut self, v: &Var, x: Value) -> FmiResult<()> {
-        let held = &mut self.core.me.held;
-        let slot = held.iter().position(|h| h.is_some_and(|(vr, _)| vr == v.vr));
+    /// A discrete input `v` set to `x` in continuous-time mode (see "Discrete inputs in
+    /// continuous-time mode"): its own value is `fmi2OK`, a change is not made (`fmi2Warning`).
+    pub fn me_discrete_input_in_continuous_time(&mut self, v: &Var, x: Value) -> Status {
         if v.get(&self.core.data) == x {
-            if let Some(i) = slot {
-                held[i] = None;
-            }
-            return Ok(());
+            return Status::Ok;
         }
-        let i = slot
-            .or_else(|| held.iter().position(|h| h.is_none()))
-            .ok_or_else(|| Failure::error(format!("more than {MAX_HELD} discrete inputs held (internal limit)")))?;
-        held[i] = Some((v.vr, x));
-        if !self.core.me.held_logged {
-            self.core.me.held_logged = true;
-            self.log_event(&format!(
-                "{} = {x:?} set in continuous-time mode at t = {} s: a discrete input changes at events, held until fmi2EnterEventMode",
-                v.name,
-                G(self.core.time)
-            ));
+        if !self.core.me.ignored_logged {
+            self.core.me.ignored_logged = true;
+            self.logger.log(
+                Status::Warning,
+                LogCategory::StatusWarning,
+                &format!(
+                    "{} = {x:?} set in continuous-time mode at t = {} s: a discrete input changes only in event mode; not changed (further such calls in this continuous-time phase return fmi2Warning without a log line)",
+                    v.name,
+                    G(self.core.time)
+                ),
+            );
         }
-        Ok(())
+        Status::Warning
     }
 
-    /// `fmi2EnterEventMode`: the held discrete inputs take effect.
+    /// `fmi2EnterEventMode`.
     pub fn me_enter_event_mode(&mut self) -> FmiResult {
-        for (vr, x) in std::mem::take(&mut self.core.me.held).into_iter().flatten() {
-            if let Some(v) = find(vr) {
-                v.set(&mut self.core.data, x);
-            }
-        }
-        self.core.me.held_logged = false;
+        self.core.me.ignored_logged = false;
         self.core.outputs_valid = false;
         self.core.mode = ModelState::EventMode;
         self.core.me.iterations = 0;

@@ -9,9 +9,9 @@
 //! are those of the standard (the same masks as the Modelica Reference-FMUs'
 //! `fmi2Functions.c`), with two documented extensions: `fmi2FreeInstance` is also accepted
 //! in the `Fatal` state, so that a host can always release the memory, and `fmi2SetInteger` /
-//! `fmi2SetBoolean` in continuous-time mode, where a change of a discrete input is held until
-//! the next event mode (`me.rs`, "Held inputs": fmpy's CVode root function sets every input
-//! at every call).
+//! `fmi2SetBoolean` in continuous-time mode, where a discrete input may be set to the value it
+//! has and a change is not made (`fmi2Warning`; `me.rs`: fmpy's CVode root function sets every
+//! input at every call).
 
 /// The states of a slave instance (`StartAndEnd` is "no instance": `fmi2Instantiate` is
 /// the only function that does not take one).
@@ -282,9 +282,9 @@ fn mask(f: Function) -> u16 {
         Reset => INST | INIT | MODEL | SLAVE_INITIALIZED | ERROR,
         GetReal | GetInteger | GetBoolean | GetString => INIT | MODEL | SLAVE_INITIALIZED | ERROR,
         // continuous-time mode: the standard's table has SetReal for continuous inputs only and
-        // no SetInteger/SetBoolean; extension: a discrete input's change there is held until
-        // the next event mode (`me.rs`, "Held inputs"), because fmpy's CVode root function
-        // sets every input at every call
+        // no SetInteger/SetBoolean; extension: a discrete input set to its own value there is
+        // fmi2OK, a change is not made (fmi2Warning; `me.rs`), because fmpy's CVode root
+        // function sets every input at every call
         SetReal | SetInteger | SetBoolean => INST | INIT | MODEL | COMPLETE,
         SetString => INST | INIT | EVENT | COMPLETE,
         GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate
