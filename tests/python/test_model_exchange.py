@@ -129,3 +129,49 @@ def test_a_set_trip_gives_the_same_trips_at_the_same_times(fmu):
     worst = max((abs(a[n] - b[n]) / max(abs(b[n]), 1e-9), n) for n in EXTREMES if b[n] != 0)
     print(f"largest relative difference of an electrical extreme: {worst[0]:.2e} ({worst[1]})")
     assert worst[0] < 1e-3, worst
+
+
+def test_misuse_is_refused_with_a_reason(md, unzip_dir):
+    """Through fmpy's FMU2Model: the calls the ME state machine forbids, states of the wrong length
+    and NaN states are fmi2Error with the reason logged; the FMU state set back recovers."""
+    from fmpy.fmi2 import FMU2Model
+    from conftest import ERROR, LogRecorder, status_of
+    import ctypes
+
+    log = LogRecorder()
+    m = FMU2Model(guid=md.guid, unzipDirectory=unzip_dir, modelIdentifier=md.modelExchange.modelIdentifier,
+                  instanceName="me")
+    m.instantiate(callbacks=log.callbacks)
+    try:
+        assert status_of(m.setTime, 1.0) == ERROR
+        assert any("fmi2SetTime: illegal call in state instantiated" in r[3] for r in log.with_status(ERROR))
+        m.reset()
+        m.setupExperiment(startTime=0.0)
+        m.enterInitializationMode()
+        m.exitInitializationMode()
+        while m.newDiscreteStates()[0]:
+            pass
+        m.enterContinuousTimeMode()
+        n = md.numberOfContinuousStates
+        x = (ctypes.c_double * n)()
+        m.getContinuousStates(x, n)
+        state = m.getFMUstate()
+        assert status_of(m.setContinuousStates, x, n - 1) == ERROR
+        assert any("nx = 24, but this FMU has 25" in r[3] for r in log.with_status(ERROR))
+        m.setFMUstate(state)
+        x[3] = float("nan")
+        assert status_of(m.setContinuousStates, x, n) == ERROR
+        assert any("x[3] (state.genset.Eq1) = NaN: not a finite number" in r[3] for r in log.with_status(ERROR))
+        m.setFMUstate(state)
+        do_step = m.dll.fmi2DoStep  # the binary exports every function; fmpy's FMU2Model wraps ME's only
+        do_step.argtypes, do_step.restype = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int], ctypes.c_int
+        assert do_step(m.component, 0.0, 0.1, 1) == ERROR
+        assert any("fmi2DoStep is a CoSimulation function" in r[3] for r in log.with_status(ERROR))
+        m.setFMUstate(state)
+        dx = (ctypes.c_double * n)()
+        m.getDerivatives(dx, n)
+        assert all(np.isfinite(list(dx)))
+        m.freeFMUstate(state)
+    finally:
+        m.freeInstance()
+        m.freeLibrary()
