@@ -9,7 +9,7 @@ The bounds, measured on the merged FMU (figures in docs/fmi-reference.md):
   relative with fmpy's completed steps every 0.01 s;
 * forward Euler at 1 ms over the first 160 s (the drives' run-up and the bow thruster's start
   at T = 15, t = 146 s): the track within 5 mm;
-* scenario c without power management (scripts/scenarios.py: set 2's trip command at t = 240 s in
+* scenario c without power management (scripts/electricship/scenarios.py: set 2's trip command at t = 240 s in
   the turn, the remaining set's own relay trips it 2.65 s later and the bus blacks out): the same
   trips, codes and count, at the same times within 1e-6 s (the CS path locates an event to
   1e-9 relative, 2.4e-7 s at t = 242 s; the rest is the trajectories' difference).
@@ -17,18 +17,17 @@ The bounds, measured on the merged FMU (figures in docs/fmi-reference.md):
 from __future__ import annotations
 
 import os
-import sys
 
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import scenarios as S  # noqa: E402
+from electricship import scenarios as S
 
-import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
-import fmpy.util  # noqa: E402
-import fmpy.validation  # noqa: E402
+import fmpy  # (a missing fmpy is an error, never a silent skip)
+import fmpy.util
+import fmpy.validation
+
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 PAPER_CSV = os.path.join(HERE, "..", "..", "scripts", "paper-maneuver.csv")
 STOP = 40.0 * S.L / S.V0  # T = 40 (s)

@@ -12,7 +12,7 @@
 //!   discrete update's own test (`g ≥ 0`) holds, so an update made there operates.
 
 use super::{events, Plant, Switchgear, N_THR};
-use crate::model::protection;
+use crate::model::electrical::protection;
 
 /// Length of [`Plant::switching`].
 pub const N_SWITCHING: usize = N_THR + Switchgear::N;
@@ -84,7 +84,7 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::protection::SET_RELAYS;
+    use crate::model::electrical::protection::SET_RELAYS;
     use crate::model::{layout, Params};
     use crate::solver::System;
 
