@@ -18,11 +18,13 @@ use super::logging::{LogCategory, Logger};
 use crate::solver::{Method, Rkm, SolverError, Tolerances};
 use super::stepping::{step_end, StepEnd};
 use crate::numfmt::G;
-use super::state::{ModelState, Function};
+use super::state::{Function, Interface, ModelState};
 use super::types::{Failure, FmiResult, Status, StatusKind};
 use super::variables::{self, Causality, Data, Kind, Value, Var, Variability};
 
+mod resource;
 mod step_log;
+pub use resource::resource_path;
 
 /// Tolerance for comparing two times `a` and `b` near `t`: 1e-9 · max(1, |t|). Hosts that
 /// accumulate `t += h` pass 4.999999999999998 for 5.
@@ -58,6 +60,8 @@ pub struct Core {
     pub terminated: bool,
     /// Status of the last `fmi2DoStep` (`fmi2DoStepStatus`).
     pub last_step: Status,
+    /// Model Exchange: the event functions' reference signs and the pending flags (`me.rs`).
+    pub me: super::me::MeCore,
 }
 
 impl Default for Core {
@@ -75,6 +79,7 @@ impl Default for Core {
             stop_time: None,
             terminated: false,
             last_step: Status::Ok,
+            me: Default::default(),
         }
     }
 }
@@ -90,6 +95,7 @@ impl Core {
         self.data.outputs = match &mut self.plant {
             Some(p) => {
                 p.inputs = inputs;
+                variables::states::fill(&mut self.data, p, self.time, &self.y);
                 p.outputs(self.time, &self.y)
             }
             None => {
@@ -99,6 +105,7 @@ impl Core {
                 let y0 = p
                     .initial_state()
                     .map_err(|e| Failure::error(format!("cannot compute the outputs: {e}")))?;
+                variables::states::fill(&mut self.data, &p, self.time, &y0);
                 p.outputs(self.time, &y0)
             }
         };
@@ -127,12 +134,20 @@ pub struct Instance {
     /// The FMU states this instance handed out and the host has not freed, by the serial
     /// number of their handle (`registry`); freed with the instance.
     pub states: HashMap<u64, Core>,
+    /// The interface it was instantiated for (`fmi2CoSimulation` or `fmi2ModelExchange`).
+    pub interface: Interface,
 }
 
 impl Instance {
     /// A fresh instance in state `Instantiated` with the model's defaults.
     pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Instance {
+        Instance::new_for(logger, resource_dir, Interface::CoSimulation)
+    }
+
+    /// A fresh instance of the given interface (Co-Simulation or Model Exchange).
+    pub fn new_for(logger: Logger, resource_dir: Option<PathBuf>, interface: Interface) -> Instance {
         Instance {
+            interface,
             logger,
             resource_dir,
             core: Core::default(),
@@ -244,7 +259,11 @@ impl Instance {
         self.core.solver.set_pi_control(self.core.data.pi_control_for(method));
         self.core.terminated = false;
         self.core.last_step = Status::Ok;
-        self.core.mode = ModelState::StepComplete;
+        self.core.me = Default::default();
+        self.core.mode = match self.interface {
+            Interface::ModelExchange => ModelState::EventMode,
+            _ => ModelState::StepComplete,
+        };
         self.log_event(&format!("fmi2ExitInitializationMode: initialized at t = {} s", self.core.time));
         self.supply_logged = None;
         Ok(self.log_supply_change("fmi2ExitInitializationMode"))
@@ -307,7 +326,8 @@ impl Instance {
         let (mut needs_outputs, mut needs_effective) = (false, false);
         for &vr in vrs {
             let v = Self::lookup(vr, kind)?;
-            needs_outputs |= v.causality == Causality::Output;
+            // the outputs and, computed with them, the continuous state and its derivatives
+            needs_outputs |= matches!(v.causality, Causality::Output | Causality::Local);
             needs_effective |= v.causality == Causality::CalculatedParameter && v.name.starts_with(super::estimate_log::PREFIX);
         }
         if needs_outputs {
@@ -330,7 +350,7 @@ impl Instance {
             Causality::Input => Ok(()),
             Causality::Parameter => match (v.variability, mode) {
                 (_, ModelState::Instantiated | ModelState::InitializationMode) => Ok(()),
-                (Variability::Tunable, ModelState::StepComplete) => Ok(()),
+                (Variability::Tunable, ModelState::StepComplete | ModelState::EventMode) => Ok(()),
                 _ => Err(Failure::error(format!(
                     "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode (state: {})",
                     v.name,
@@ -354,8 +374,14 @@ impl Instance {
             self.check_settable(v)?;
             v.check(value(i)).map_err(|m| Failure::error(format!("value refused: {m}")))?;
         }
+        let mut status = Status::Ok;
         for (i, &vr) in vrs.iter().enumerate() {
             let v = Self::lookup(vr, kind)?;
+            if self.core.mode == ModelState::ContinuousTimeMode && v.variability == Variability::Discrete {
+                // Model Exchange: a discrete input changes in event mode (`me.rs`)
+                status = status.max(self.me_discrete_input_in_continuous_time(v, value(i)));
+                continue;
+            }
             if !v.set(&mut self.core.data, value(i)) {
                 return Err(Failure::error(format!("{} has no setter", v.name)));
             }
@@ -363,7 +389,7 @@ impl Instance {
         if !vrs.is_empty() {
             self.core.outputs_valid = false;
         }
-        Ok(Status::Ok)
+        Ok(status)
     }
 
     // ---------------------------------------------------------------- stepping
@@ -511,66 +537,9 @@ impl Instance {
     }
 }
 
-/// Parses an `fmuResourceLocation` into a directory path: `file:///abs/path`,
-/// `file:/abs/path` and `file://localhost/abs/path`, percent-decoded.
-pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
-    let rest = if let Some(r) = uri.strip_prefix("file://localhost/") {
-        format!("/{r}")
-    } else if let Some(r) = uri.strip_prefix("file:///") {
-        format!("/{r}")
-    } else if let Some(r) = uri.strip_prefix("file://") {
-        return Err(format!("resource location \"{uri}\": host \"{}\" is not local", r.split('/').next().unwrap_or("")));
-    } else if let Some(r) = uri.strip_prefix("file:/") {
-        format!("/{r}")
-    } else {
-        return Err(format!("resource location \"{uri}\" is not a file: URI"));
-    };
-    let bytes = rest.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' {
-            let hex = bytes.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
-            let b = hex
-                .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("resource location \"{uri}\": bad percent escape at byte {i}"))?;
-            out.push(b);
-            i += 3;
-        } else {
-            out.push(bytes[i]);
-            i += 1;
-        }
-    }
-    #[cfg(unix)]
-    {
-        use std::os::unix::ffi::OsStringExt;
-        Ok(PathBuf::from(std::ffi::OsString::from_vec(out)))
-    }
-    #[cfg(not(unix))]
-    {
-        String::from_utf8(out)
-            .map(PathBuf::from)
-            .map_err(|_| format!("resource location \"{uri}\": not UTF-8 after decoding"))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn resource_location_forms() {
-        let p = |s: &str| resource_path(s).map(|p| p.to_string_lossy().into_owned());
-        assert_eq!(p("file:///tmp/x/resources"), Ok("/tmp/x/resources".into()));
-        assert_eq!(p("file:/tmp/x/resources/"), Ok("/tmp/x/resources/".into()));
-        assert_eq!(p("file://localhost/tmp/x"), Ok("/tmp/x".into()));
-        assert_eq!(p("file:///tmp/a%20b/%C3%A9"), Ok("/tmp/a b/\u{e9}".into()));
-        assert!(p("file://server/share").is_err());
-        assert!(p("http://x/y").is_err());
-        assert!(p("/tmp/x").is_err());
-        assert!(p("file:///tmp/%2").is_err());
-        assert!(p("file:///tmp/%zz").is_err());
-    }
 
     #[test]
     fn time_tolerance_is_relative_and_absolute() {

@@ -56,6 +56,8 @@ mod hydro;
 mod steady;
 mod switchgear;
 mod thrust;
+mod timed;
+pub use timed::N_SWITCHING;
 pub use steady::Steady;
 pub use crate::model::ship::params::{GridParams, Params, PlantParams, ShipParams};
 pub use crate::model::ship::state::{layout, StateVec, N_STATES};
