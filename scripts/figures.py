@@ -21,6 +21,7 @@ if __name__ == "__main__":
 
 import numpy as np
 
+import fig_layout
 import trials
 
 # Outputs the figures read (scripts/maneuver.py adds them to its runs).
@@ -88,84 +89,125 @@ def _geometry(res, length: float):
             "p180": at(np.pi), "circle": (xc, yc, r)}
 
 
-def _dimension(ax, a, b, text, color, offset=(0.0, 0.0), ha="center"):
-    """A dimension line between points a and b (east, north), labelled at its middle."""
-    ax.annotate("", xy=b, xytext=a, arrowprops=dict(arrowstyle="<|-|>", color=color, lw=1.0, shrinkA=0, shrinkB=0))
-    mid = ((a[0] + b[0]) / 2 + offset[0], (a[1] + b[1]) / 2 + offset[1])
-    ax.text(*mid, text, color=color, ha=ha, va="center", fontsize=8.5,
-            bbox=dict(facecolor="white", edgecolor="none", alpha=0.85, pad=1.0))
+def _dimension(ax, a, b, text, color, gid):
+    """A dimension line between points a and b (east, north) and its label (placed later by
+    fig_layout.place: the label and its arrow share the gid). Returns the label."""
+    ax.annotate("", xy=b, xytext=a, arrowprops=dict(arrowstyle="<|-|>", color=color, lw=1.0, shrinkA=0, shrinkB=0),
+                gid=gid)
+    mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+    return ax.text(*mid, text, color=color, ha="center", va="center", fontsize=8.5, gid=gid, zorder=6,
+                   bbox=dict(facecolor="white", edgecolor="none", alpha=0.85, pad=1.0))
 
 
-def _fig6_panel(ax, res, k_tr, sv, length, beam):
-    g = _geometry(res, length)
-    # a continued run is drawn only up to the 180 deg point
-    keep = g["T"] <= max(trials.T_END, (g["p180"][2] if np.isfinite(g["p180"][2]) else g["T"][-1]) + 0.5) + 1e-9
+def _trim(g):
+    """A continued run is drawn only up to its 180 deg point (half a T beyond)."""
+    t180 = g["p180"][2] if np.isfinite(g["p180"][2]) else g["T"][-1]
+    keep = g["T"] <= max(trials.T_END, t180 + 0.5) + 1e-9
     for n in ("T", "x", "y", "psi"):
         g[n] = g[n][keep]
+    return g
+
+
+def _fig6_panel(ax, g, k_tr, sv, length, beam):
+    """Draws one panel's track, ships, circle and dimension lines; returns (labels, markers): the
+    labels as (text, candidate positions) for fig_layout.place once the figure is laid out, in the
+    order they are placed, and the marked points (east, north, name) no label may cover."""
     T, x, y, psi = g["T"], g["x"], g["y"], g["psi"]
     paper = T <= trials.T_END + 1e-9
     ax.plot(y[paper], x[paper], color="C0", lw=1.8, label="track of G, T = 0 ... 40 (the paper's run)")
     if np.any(~paper):
         ax.plot(y[~paper], x[~paper], color="C0", lw=1.2, ls="--",
                 label="continued (inputs held) to 180° for the tactical diameter")
+    xc, yc, r = g["circle"]
+    x0, y0, p0 = g["origin"]
+    dims, t_labels, markers = [], [], [(y0, x0, "the T = 15 star"), (yc, xc, "the D_C circle's centre")]
     # the ship to scale, every 5 T, but only once it has moved a ship length from the last one drawn
     ox, oy = _outline(length, beam)
     last = None
-    for tm in np.arange(0.0, T[-1] + 1e-9, 5.0):
+    for tm in np.arange(0.0, T[-1] + 0.05, 5.0):
         i = int(np.argmin(np.abs(T - tm)))
         if last is not None and np.hypot(x[i] - x[last], y[i] - y[last]) < 1.2:
             continue
         last = i
         c, s = np.cos(psi[i]), np.sin(psi[i])
         north, east = x[i] + (ox * c - oy * s) / length, y[i] + (ox * s + oy * c) / length
-        ax.fill(east, north, facecolor="0.85", edgecolor="0.25", lw=0.7, zorder=3)
-        # the label outside the turn: away from the D_C circle's centre
-        d = np.array([y[i] - g["circle"][1], x[i] - g["circle"][0]])
-        d = d / max(np.hypot(*d), 1e-9)
-        ax.text(y[i] + 0.7 * d[0], x[i] + 0.7 * d[1], f"T = {tm:.0f}", fontsize=7.5, ha="center", va="center",
-                color="0.25", zorder=4)
-    x0, y0, p0 = g["origin"]
+        ax.fill(east, north, facecolor="0.85", edgecolor="0.25", lw=0.7, zorder=3, gid="ship")
+        # the label outside the turn (away from the D_C circle's centre), turned or moved out
+        # where an indicator's label or arrow is in the way
+        d0 = np.arctan2(x[i] - xc, y[i] - yc)
+        text = ax.text(y[i], x[i], f"T = {tm:.0f}", fontsize=7.5, ha="center", va="center", color="0.25", zorder=4)
+        t_labels.append((text, [(y[i] + dist * np.cos(d0 + da), x[i] + dist * np.sin(d0 + da))
+                                for dist in (0.7, 0.9, 1.15) for da in (0.0, 0.35, -0.35, 0.7, -0.7)]))
     ax.plot(y0, x0, marker="*", ms=13, color="C3", zorder=5, label="T = 15: bow thruster on (origin of the indicators)")
     # the initial course through the T = 15 point
     ahead = np.array([-1.0, 9.0])
     ax.plot(y0 + ahead * np.sin(p0), x0 + ahead * np.cos(p0), color="0.4", lw=0.8, ls="-.", label="initial course")
-    xc, yc, r = g["circle"]
     ang = np.linspace(0, 2 * np.pi, 361)
     ax.plot(yc + r * np.sin(ang), xc + r * np.cos(ang), color="C2", lw=1.0, ls=":",
             label=f"D_C circle (least squares, {trials.T_FIT[0]:.0f} <= T <= {trials.T_FIT[1]:.0f})")
     ax.plot(yc, xc, marker="+", color="C2", ms=9)
-    _dimension(ax, (yc, xc - r), (yc, xc + r), f"D_C = {2 * r:.2f} L", "C2", offset=(0.15, -0.45 * r), ha="left")
+    # D_C as the circle's vertical diameter, its label beside it (either side, low or high)
+    lab = _dimension(ax, (yc, xc - r), (yc, xc + r), f"D_C = {2 * r:.2f} L", "C2", "D_C")
+    dims.append((lab, [(yc + sx, xc + f * r, ha) for f in (-0.45, -0.7, 0.45, -0.25)
+                       for sx, ha in ((0.12, "left"), (-0.12, "right"))]))
     # advance, transfer (at 90 deg) and tactical diameter (at 180 deg), for a course along X1
     x90, y90, t90 = g["p90"]
     if np.isfinite(x90):
         ax.plot(y90, x90, "o", color="C1", ms=5, zorder=5)
-        _dimension(ax, (y0 - 0.6, x0), (y0 - 0.6, x90), f"advance\n{x90 - x0:.2f} L", "C1", offset=(-0.15, 0), ha="right")
-        _dimension(ax, (y0, x90), (y90, x90), f"transfer {y90 - y0:.2f} L\n(90°, T = {t90:.1f})", "C1", offset=(0, 0.35))
+        markers.append((y90, x90, "the 90° point"))
+        lab = _dimension(ax, (y0 - 0.6, x0), (y0 - 0.6, x90), f"advance\n{x90 - x0:.2f} L", "C1", "advance")
+        mid = (x0 + x90) / 2
+        dims.append((lab, [(y0 - 0.75, mid + dx, "right") for dx in (0.0, -0.5, 0.5, -1.0, 1.0)]))
+        lab = _dimension(ax, (y0, x90), (y90, x90), f"transfer {y90 - y0:.2f} L\n(90°, T = {t90:.1f})", "C1", "transfer")
+        dims.append((lab, [((y0 + y90) / 2 + sx, x90 + dx) for dx in (0.4, -0.4, 0.7, -0.7)
+                           for sx in (0.0, -0.4, 0.4)]))
     x18, y18, t18 = g["p180"]
     if np.isfinite(x18):
         ax.plot(y18, x18, "o", color="C4", ms=5, zorder=5)
-        _dimension(ax, (y0, x18), (y18, x18), f"tactical diameter {y18 - y0:.2f} L\n(180°, T = {t18:.1f})", "C4",
-                   offset=(0, -0.4))
+        markers.append((y18, x18, "the 180° point"))
+        lab = _dimension(ax, (y0, x18), (y18, x18), f"tactical\ndiameter {y18 - y0:.2f} L\n(180°, T = {t18:.1f})",
+                         "C4", "tactical")
+        dims.append((lab, [(y0 + f * (y18 - y0), x18 + dx) for dx in (-0.5, 0.5, -0.8, 0.8, -1.1, 1.1)
+                           for f in (0.5, 0.3, 0.7, 0.25, 0.75, 0.2, 0.8)]))
     p_thr, _ = thruster_rating(sv, k_tr)
     ax.set_title(f"K_TR = {k_tr:.2f}: bow thruster {p_thr / 1e3:.0f} kW", fontsize=10)
-    return g
+    return dims + t_labels, markers
 
 
-def figure6(runs, sv: dict, path: str) -> list[float]:
-    """Fig. 6 as two panels (K_TR 0.15, 0.20; or the K_TR run when neither is); returns the K_TR drawn."""
+def _place_labels(ax, pending, markers, g, r):
+    """Places the panel's labels (fig_layout.place) clear of each other, of the dimension arrows
+    (but for its own: a dimension label's white box may sit on its arrow), the ships, the marked
+    points and the track."""
+    fixed = [(a.get_gid(), a.arrow_patch.get_window_extent(r)) for a in ax.texts
+             if getattr(a, "arrow_patch", None) is not None]
+    fixed += [(None, p.get_window_extent(r)) for p in ax.patches if p.get_gid() == "ship"]
+    fixed += [(None, fig_layout.point_box(ax, e, n, r, half=6.0)) for e, n, _ in markers]
+    step = max(1, len(g["T"]) // 300)
+    fixed += [(None, fig_layout.point_box(ax, e, n, r, half=2.0)) for e, n in zip(g["y"][::step], g["x"][::step])]
+    placed = []
+    for text, candidates in pending:
+        gid = text.get_gid()
+        obstacles = [b for owner, b in fixed if not (gid and owner == gid)] + placed
+        fig_layout.place(ax, text, candidates, obstacles, r)
+        placed.append(obstacles[-1])
+
+
+def draw_figure6(runs, sv: dict):
+    """Fig. 6 as two panels (K_TR 0.15, 0.20; or the K_TR run when neither is); returns (figure,
+    the K_TR drawn, the marked points (axes, east, north, name) for the tests)."""
     matplotlib, plt = _plt()
     chosen = [(k, r) for k, r in runs if any(abs(k - f) < 1e-9 for f in FIG6_KTR)] or list(runs)[:2]
     length, beam = sv["ship.L"], sv["ship.B"]
     fig, axs = plt.subplots(1, len(chosen), figsize=(6.5 * len(chosen), 8.2), squeeze=False)
-    geos = []
-    for ax, (k, res), letter in zip(axs[0], chosen, "abcdef"):
-        geos.append(_fig6_panel(ax, res, k, sv, length, beam))
-        ax.set_title(f"({letter}) " + ax.get_title(), fontsize=10)
+    geos = [_trim(_geometry(res, length)) for _, res in chosen]
     lo_e = min(min(np.min(g["y"]), g["circle"][1] - g["circle"][2]) for g in geos) - 1.5
-    hi_e = max(max(np.max(g["y"]), g["circle"][1] + g["circle"][2]) for g in geos) + 0.8
+    hi_e = max(max(np.max(g["y"]), g["circle"][1] + g["circle"][2]) for g in geos) + 1.0
     lo_n = min(np.min(g["x"]) for g in geos) - 0.8
-    hi_n = max(max(np.max(g["x"]), g["circle"][0] + g["circle"][2]) for g in geos) + 0.8
-    for ax in axs[0]:
+    hi_n = max(max(np.max(g["x"]), g["circle"][0] + g["circle"][2]) for g in geos) + 1.0
+    panels = []
+    for ax, (k, _), g, letter in zip(axs[0], chosen, geos, "abcdef"):
+        panels.append(_fig6_panel(ax, g, k, sv, length, beam))
+        ax.set_title(f"({letter}) " + ax.get_title(), fontsize=10)
         ax.set_xlim(lo_e, hi_e)
         ax.set_ylim(lo_n, hi_n)
         ax.set_aspect("equal")
@@ -179,9 +221,21 @@ def figure6(runs, sv: dict, path: str) -> list[float]:
     fig.suptitle("Fig. 6 - tracks of the paper's maneuver: 0.3 v0 ahead, bow thruster to starboard at T = 15 "
                  f"(T = t v0 / L, L/v0 = {length / sv['ship.v0']:.2f} s)", fontsize=11)
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
+    r = fig_layout.renderer(fig)
+    marked = []
+    for ax, (pending, markers), g in zip(axs[0], panels, geos):
+        _place_labels(ax, pending, markers, g, r)
+        marked += [(ax, e, n, name) for e, n, name in markers]
+    return fig, [k for k, _ in chosen], marked
+
+
+def figure6(runs, sv: dict, path: str) -> list[float]:
+    """Fig. 6 written to `path`; returns the K_TR drawn."""
+    _, plt = _plt()
+    fig, drawn, _ = draw_figure6(runs, sv)
     fig.savefig(path, dpi=130)
     plt.close(fig)
-    return [k for k, _ in chosen]
+    return drawn
 
 
 def _limit(ax, y, text, color="C3", ls="--"):

@@ -1,0 +1,45 @@
+"""The main job's figures as drawn (scripts/figures.py): what a reader would see as a defect, read
+from the laid-out figure's artists (matplotlib's get_window_extent): a label over another label,
+over a dimension arrow it does not name or over a marked point (the D_C circle's centre), an axis
+without its unit, a curve too flat to read in its panel."""
+from __future__ import annotations
+
+import os
+import sys
+
+import numpy as np
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+import fig_layout  # noqa: E402
+import figures  # noqa: E402
+import maneuver  # noqa: E402
+
+import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
+
+
+@pytest.fixture(scope="module")
+def main_job(fmu_path):
+    """The main job's runs for Fig. 6 (K_TR = 0.15 continued to T = 65 for its 180 deg, 0.20) and
+    Fig. 7's own run (K_TR = 0.15 every 0.05 s), and the FMU's start values."""
+    fmu = str(fmu_path)
+    md = fmpy.read_model_description(fmu)
+    runs = [(k, maneuver.run(fmu, k, stop_T=t)[0]) for k, t in ((0.15, 65.0), (0.20, 40.0))]
+    res7, _, _ = maneuver.run(fmu, 0.15, output_interval=figures.FIG7_INTERVAL)
+    return md, figures.start_values(md), runs, res7
+
+
+def test_fig6_labels_clear_of_each_other_the_arrows_and_the_circles_centre(main_job):
+    """Fig. 6 (b) had 'T = 25' over 'transfer 1.73 L', 'T = 20' on the advance arrow and the
+    tactical diameter's label on the D_C arrow and over the circle's centre."""
+    _, sv, runs, _ = main_job
+    fig, drawn, marked = figures.draw_figure6(runs, sv)
+    assert drawn == [0.15, 0.20]
+    texts = [t.get_text() for ax in fig.axes for t in fig_layout.labels(ax)]
+    # every indicator is labelled in both panels, and a ship's time label at every 5 T drawn
+    for word in ("D_C =", "advance", "transfer", "tactical"):
+        assert sum(word in t for t in texts) == 2, word
+    assert sum(t.startswith("T = ") for t in texts) >= 12
+    assert any("centre" in name for _, _, _, name in marked)
+    assert fig_layout.clashes(fig, marked) == []
