@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{2d3f69f7-0635-8d92-a083-781ecfde1f60}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{82816097-de19-81a4-84f3-91b32fb32bf8}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -376,6 +376,9 @@
     <ScalarVariable name="bowThruster.P_loss" valueReference="1312" description="bowThruster: motor copper losses (the soft starter is lossless; P_in = P_shaft + P_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <ScalarVariable name="bowThruster.I" valueReference="1313" description="Bow thruster motor: rms line current (A), bowThruster.I_pu times the rated current of the motor as K_TR rates it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
     <ScalarVariable name="sternThruster.omega_pu" valueReference="1320" description="Stern thruster motor: speed, per unit of rated speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -414,6 +417,9 @@
     </ScalarVariable>
     <ScalarVariable name="sternThruster.P_loss" valueReference="1332" description="sternThruster: motor copper losses (the soft starter is lossless; P_in = P_shaft + P_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.I" valueReference="1333" description="Stern thruster motor: rms line current (A), sternThruster.I_pu times the rated current of the motor as K_TR rates it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
     </ScalarVariable>
     <ScalarVariable name="rudder.angle" valueReference="1400" description="Rudder angle (+ turns the bow to starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
@@ -1830,8 +1836,10 @@
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
-      <Unknown index="504"/>
-      <Unknown index="505"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -2019,10 +2027,10 @@
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
-      <Unknown index="212"/>
-      <Unknown index="393"/>
-      <Unknown index="466"/>
-      <Unknown index="467"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="214"/>
+      <Unknown index="395"/>
       <Unknown index="468"/>
       <Unknown index="469"/>
       <Unknown index="470"/>
@@ -2065,6 +2073,8 @@
       <Unknown index="507"/>
       <Unknown index="508"/>
       <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -180,6 +180,9 @@ pub struct ThrusterOut {
     pub m_prop_pu: f64,
     /// Motor current, per unit of rated thruster-motor current.
     pub i_pu: f64,
+    /// Motor rms line current (A): `i_pu` times the rated current s_base / (√3 U_r) of the
+    /// motor as K_TR rates it.
+    pub i_a: f64,
     /// Pitch ratio P/D (signed).
     pub pitch: f64,
     /// Soft-starter voltage ratio γ_Th.

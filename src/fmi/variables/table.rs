@@ -233,6 +233,7 @@ pub const VARIABLES: &[Var] = &[
     output_real!(1310, "bowThruster.P_in", outputs.thr[0].p_in_w).unit("W").display("kW").desc("Bow thruster: active power drawn from the bus"),
     output_real!(1311, "bowThruster.P_shaft", outputs.thr[0].p_shaft_w).unit("W").display("kW").desc("bowThruster: motor shaft power"),
     output_real!(1312, "bowThruster.P_loss", outputs.thr[0].p_loss_w).unit("W").display("kW").desc("bowThruster: motor copper losses (the soft starter is lossless; P_in = P_shaft + P_loss)"),
+    output_real!(1313, "bowThruster.I", outputs.thr[0].i_a).unit("A").desc("Bow thruster motor: rms line current (A), bowThruster.I_pu times the rated current of the motor as K_TR rates it"),
     output_real!(1320, "sternThruster.omega_pu", outputs.thr[1].omega_pu).unit("1").desc("Stern thruster motor: speed, per unit of rated speed"),
     output_real!(1321, "sternThruster.M_pu", outputs.thr[1].m_pu).unit("1").desc("Stern thruster motor: torque, per unit of rated torque"),
     output_real!(1322, "sternThruster.M_prop_pu", outputs.thr[1].m_prop_pu).unit("1").desc("Stern thruster: propeller torque, per unit of rated motor torque"),
@@ -246,6 +247,7 @@ pub const VARIABLES: &[Var] = &[
     output_real!(1330, "sternThruster.P_in", outputs.thr[1].p_in_w).unit("W").display("kW").desc("Stern thruster: active power drawn from the bus"),
     output_real!(1331, "sternThruster.P_shaft", outputs.thr[1].p_shaft_w).unit("W").display("kW").desc("sternThruster: motor shaft power"),
     output_real!(1332, "sternThruster.P_loss", outputs.thr[1].p_loss_w).unit("W").display("kW").desc("sternThruster: motor copper losses (the soft starter is lossless; P_in = P_shaft + P_loss)"),
+    output_real!(1333, "sternThruster.I", outputs.thr[1].i_a).unit("A").desc("Stern thruster motor: rms line current (A), sternThruster.I_pu times the rated current of the motor as K_TR rates it"),
 
     // ---- outputs: rudder, grid, protection, maneuver (1400–1499) ----
     output_real!(1400, "rudder.angle", outputs.rudder_angle).unit("rad").display("deg").desc("Rudder angle (+ turns the bow to starboard)"),

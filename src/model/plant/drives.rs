@@ -138,6 +138,7 @@ impl Plant {
                 m_pu: mp.torque_pu,
                 m_prop_pu: fr.torque_pu,
                 i_pu: mp.i_pu,
+                i_a: mp.i_pu * d.thr_rated[h].s_base_va / (3.0f64.sqrt() * tm.u_rated_v),
                 pitch: pd,
                 gamma: gam,
                 thrust_n: fr.t_th_n,
