@@ -109,3 +109,81 @@ def clashes(fig, markers=()) -> list[str]:
                 if m_ax is ax and overlap(b, point_box(ax, x, y, r)):
                     out.append(f"{ax.get_title()!r}: {name!r} over {m_name}")
     return out
+
+
+UNITS = ("A", "V", "Hz", "kN·m", "N·m", "rpm", "m/s", "rad/s", "kW", "MW", "m", "s", "deg", "°", "L", "%", "kN")
+
+
+def data_lines(ax):
+    """The axes' curves of data (more than two points: not a limit line drawn by axhline)."""
+    return [ln for ln in ax.get_lines() if len(ln.get_xdata()) > 2 and ln.get_visible()]
+
+
+def units_missing(fig) -> list[str]:
+    """The panels (titled axes with curves) whose y label names no unit; and those plotting a
+    current (a legend entry with 'current') whose label has no ampere."""
+    import re
+
+    out = []
+    for ax in fig.axes:
+        if not data_lines(ax) or not ax.get_title(loc="left") + ax.get_title():
+            continue
+        label = ax.get_ylabel()
+        words = set(re.findall(r"[^\s,;:()=/0-9.]+", label))
+        if not words & set(UNITS):
+            out.append(f"{ax.get_title(loc='left')!r}: y label {label!r} names no unit")
+        names = [ln.get_label() for ln in data_lines(ax)]
+        if any("current" in n for n in names) and "A" not in words:
+            out.append(f"{ax.get_title(loc='left')!r}: plots a current, y label {label!r} without A")
+    return out
+
+
+def _span(lines, x0=None, x1=None):
+    import numpy as np
+
+    vals = []
+    for ln in lines:
+        x, y = np.asarray(ln.get_xdata(), float), np.asarray(ln.get_ydata(), float)
+        keep = np.ones(len(x), bool) if x0 is None else (x >= x0) & (x <= x1)
+        vals.append(y[keep])
+    vals = np.concatenate(vals) if vals else np.array([0.0])
+    return float(np.max(vals) - np.min(vals))
+
+
+def unreadable(fig, flat=0.2, coincide=0.01, zoom_fill=0.5) -> list[str]:
+    """Panels a reader cannot read, one line each: curves spanning less than `flat` of the panel's
+    y-range with no zoom inset in which they fill at least `zoom_fill` of its height; two curves
+    lying within `coincide` of the y-range of each other over 90 % of the run with no inset in
+    which they part by more than 5 % of its height, nor a panel of their own."""
+    import numpy as np
+
+    out = []
+    for ax in fig.axes:
+        lines = data_lines(ax)
+        if not lines:
+            continue
+        name = ax.get_title(loc="left") or ax.get_title()
+        lo, hi = ax.get_ylim()
+        insets = [c for c in ax.child_axes if data_lines(c)]
+
+        def fills(ins):
+            a, b = ins.get_xlim()
+            ilo, ihi = ins.get_ylim()
+            return _span(data_lines(ins), a, b) / (ihi - ilo)
+
+        if _span(lines) / (hi - lo) < flat and not any(fills(c) >= zoom_fill for c in insets):
+            out.append(f"{name!r}: the curves span {100 * _span(lines) / (hi - lo):.1f} % of the panel, no zoom")
+        for i, a in enumerate(lines):
+            for b in lines[i + 1:]:
+                ya, yb = np.asarray(a.get_ydata(), float), np.asarray(b.get_ydata(), float)
+                if len(ya) != len(yb) or np.mean(np.abs(ya - yb) < coincide * (hi - lo)) < 0.9:
+                    continue
+                parted = False
+                for c in insets:
+                    cl = data_lines(c)
+                    if len(cl) >= 2:
+                        d = np.max(np.abs(np.asarray(cl[0].get_ydata(), float) - np.asarray(cl[1].get_ydata(), float)))
+                        parted |= d > 0.05 * (c.get_ylim()[1] - c.get_ylim()[0])
+                if not parted:
+                    out.append(f"{name!r}: {a.get_label()!r} and {b.get_label()!r} on top of each other")
+    return out

@@ -29,7 +29,7 @@ OUTPUTS = [
     "ship.x", "ship.y", "ship.psi", "ship.u", "ship.v", "ship.r", "ship.T",
     "genset[1].M_D_pu", "genset[1].M_G_pu", "genset[1].I_pu", "bus.U_pu", "bus.f",
     "propulsion[1].I_pu", "propulsion[1].M_pu", "propulsion[1].omega_pu", "propulsion[1].I",
-    "bowThruster.I_pu", "bowThruster.M_pu", "bowThruster.omega_pu", "bowThruster.I_max_pu",
+    "bowThruster.I_pu", "bowThruster.M_pu", "bowThruster.omega_pu", "bowThruster.I_max_pu", "bowThruster.I",
 ]
 FIG6_KTR = (0.15, 0.20)  # the paper's two panels
 FIG7_KTR = 0.15  # the paper's variant
@@ -244,37 +244,102 @@ def _limit(ax, y, text, color="C3", ls="--"):
                 fontsize=7.5, color=color, va="center", ha="left")
 
 
+def _base_of(si, pu):
+    """The base (SI per unit) of an SI output and its per-unit twin, read where the quantity is
+    above 5 % of its base (NaN where it never is)."""
+    k = np.nonzero(pu > 0.05)[0]
+    return float(si[k[0]] / pu[k[0]]) if len(k) else float("nan")
+
+
 def _bases(sv: dict, res, k_tr: float) -> dict:
     """The per-unit bases in SI, for the labels."""
-    i_m = res["propulsion[1].I_pu"]
-    k = np.nonzero(i_m > 0.05)[0]
     p_thr, n0 = thruster_rating(sv, k_tr)
     return {
         "M_D": sv["genset.P_rated"] / sv["genset.omega_rated"],
         "I_G": sv["genset.S_rated"] / (np.sqrt(3.0) * sv["genset.U_rated"]),
         "M_M": sv["propulsionMotor.P_rated"] / sv["propulsionMotor.omega_rated"],
         "w_M": sv["propulsionMotor.omega_rated"] * 30 / np.pi,
-        "I_M": float(res["propulsion[1].I"][k[0]] / i_m[k[0]]) if len(k) else float("nan"),
+        "I_M": _base_of(res["propulsion[1].I"], res["propulsion[1].I_pu"]),
+        "I_Th": _base_of(res["bowThruster.I"], res["bowThruster.I_pu"]),
         "P_Th": p_thr, "n_Th": 60 * n0, "M_Th": p_thr / (2 * np.pi * n0),
     }
 
 
+def _zoom(ax, T, curves, window, bounds, title):
+    """An inset at `bounds` (axes fraction) with `curves` ((values, style) pairs) over the window
+    T0 ... T1 on their own y-scale, so that a transient flat at the panel's scale can be read."""
+    ins = ax.inset_axes(bounds)
+    z = (T >= window[0]) & (T <= window[1])
+    lo, hi = [], []
+    for (vals, kw) in curves:
+        ins.plot(T[z], vals[z], **kw)
+        lo.append(np.min(vals[z]))
+        hi.append(np.max(vals[z]))
+    pad = 0.08 * max(max(hi) - min(lo), 1e-9)
+    ins.set_ylim(min(lo) - pad, max(hi) + pad)
+    ins.set_xlim(*window)
+    ins.set_title(title, fontsize=8)
+    ins.tick_params(labelsize=7)
+    ins.grid(True, lw=0.4)
+    return ins
+
+
+def _room_above(ax, values, share=0.58):
+    """Y-limits that keep `values` (data and limit lines) in the lower `share` of the panel, the
+    rest left for a zoom inset."""
+    lo, hi = float(np.min(values)), float(np.max(values))
+    lo -= 0.04 * (hi - lo)
+    ax.set_ylim(lo, lo + (hi - lo) / share)
+    ax.set_yticks([t for t in ax.get_yticks() if lo <= t <= hi + 1e-9])  # none beside the zoom
+
+
 def figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int, path: str) -> None:
-    """Fig. 7: the mode indicators of one run (K_TR = k_tr), with bases and permissible limits."""
+    """Fig. 7 written to `path` (draw_figure7)."""
+    _, plt = _plt()
+    fig = draw_figure7(res, sv, limits, k_tr, n_online)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
+    """Fig. 7: the mode indicators of one run (K_TR = k_tr), with bases and permissible limits;
+    returns the figure."""
     matplotlib, plt = _plt()
     T = res["ship.T"]
     b = _bases(sv, res, k_tr)
     f_r = limits["genset.f_rated"]
-    fig, axs = plt.subplots(3, 2, figsize=(15, 12.5), sharex=True)
-    ax = axs[0, 0]
-    ax.plot(T, res["genset[1].M_D_pu"], label="M_D engine torque")
-    ax.plot(T, res["genset[1].M_G_pu"], "--", label="M_G generator torque")
-    ax.plot(T, res["genset[1].I_pu"], label="I_G stator current")
-    _limit(ax, limits["protection.I1_pu"], f"I> {limits['protection.I1_pu']:.2f} I_r")
+    fig = plt.figure(figsize=(15, 15))
+    gs = fig.add_gridspec(3, 2, height_ratios=(1.5, 1.0, 1.0))
+    ga = gs[0, 0].subgridspec(2, 1, hspace=0.15, height_ratios=(1.15, 1.0))
+    ax_a = fig.add_subplot(ga[0])
+    ax_i = fig.add_subplot(ga[1], sharex=ax_a)
+    axs = np.array([[ax_a, fig.add_subplot(gs[0, 1], sharex=ax_a)],
+                    [fig.add_subplot(gs[1, 0], sharex=ax_a), fig.add_subplot(gs[1, 1], sharex=ax_a)],
+                    [fig.add_subplot(gs[2, 0], sharex=ax_a), fig.add_subplot(gs[2, 1], sharex=ax_a)]])
+    # (a) the set: the torques (equal in steady state, apart while the set accelerates: zoom) and,
+    # below, its current in amperes
+    ax = ax_a
+    m_d, m_g = res["genset[1].M_D_pu"], res["genset[1].M_G_pu"]
+    ax.plot(T, m_d, color="C0", lw=2.2, label="M_D engine torque")
+    ax.plot(T, m_g, color="C1", ls="--", label="M_G generator torque")
     _limit(ax, limits["genset.xi_max"], f"rack limit {limits['genset.xi_max']:.2f} M_r", color="C1")
-    ax.set_title("(a) generator set 1" + (" (both sets share the load equally)" if n_online > 1 else ""),
-                 loc="left", fontsize=10)
-    ax.set_ylabel(f"per unit: M on {b['M_D'] / 1e3:.1f} kN·m,\nI on {b['I_G']:.0f} A")
+    ax.set_ylim(0.0, 1.05 * limits["genset.xi_max"] + 0.05)
+    _zoom(ax, T, [(m_d, dict(color="C0", lw=1.6)), (m_g, dict(color="C1", ls="--", lw=1.0))], (14.5, 18.5),
+          [0.42, 0.4, 0.56, 0.44], "start: M_D - M_G accelerates the set")
+    ax.set_title("(a) generator set 1" + (" (both sets share the load equally)" if n_online > 1 else "")
+                 + ": torques (equal in steady state)", loc="left", fontsize=10)
+    ax.set_ylabel(f"per unit of\n{b['M_D'] / 1e3:.1f} kN·m")
+    ax.legend(loc="center left", fontsize=8, frameon=False)
+    ax.tick_params(labelbottom=False)
+    ax = ax_i
+    ax.plot(T, res["genset[1].I_pu"] * b["I_G"], color="C2", label="I_G stator current")
+    _limit(ax, limits["protection.I1_pu"] * b["I_G"],
+           f"I> {limits['protection.I1_pu']:.2f} I_r = {limits['protection.I1_pu'] * b['I_G']:.0f} A")
+    ax.set_ylim(0.0, 1.1 * limits["protection.I1_pu"] * b["I_G"])
+    ax.set_ylabel(f"A (I_r = {b['I_G']:.0f} A)")
+    ax.legend(loc="center left", fontsize=8, frameon=False)
+    ax.grid(True, lw=0.4, color="0.85")
+    ax.axvline(trials.T_THRUSTER, color="0.5", lw=0.8, ls="-.")
     ax = axs[1, 0]
     ax.plot(T, res["propulsion[1].I_pu"], label="I_M current")
     ax.plot(T, res["propulsion[1].M_pu"], label="M_M torque")
@@ -288,37 +353,49 @@ def figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int, path: str) 
     ax.plot(T, res["bowThruster.M_pu"], label="M_Th torque")
     ax.plot(T, res["bowThruster.omega_pu"], label="ω_Th speed")
     _limit(ax, 1.0, "rated", color="0.4", ls=":")
+    i_peak = float(res["bowThruster.I_max_pu"][-1])
     ax.set_title(f"(c) bow thruster motor, {b['P_Th'] / 1e3:.0f} kW (K_TR = {k_tr:.2f}); "
-                 f"peak current {float(res['bowThruster.I_max_pu'][-1]):.2f} I_r", loc="left", fontsize=10)
-    ax.set_ylabel(f"per unit: I on rated current, M on {b['M_Th'] / 1e3:.2f} kN·m,\nω on {b['n_Th']:.0f} rpm")
-    ins = ax.inset_axes([0.56, 0.42, 0.4, 0.52])  # over T > 22, where the curves lie below 1.1
-    z = (T >= 14.0) & (T <= 18.0)
-    for n in ("bowThruster.I_pu", "bowThruster.M_pu", "bowThruster.omega_pu"):
-        ins.plot(T[z], res[n][z], lw=1.0)
-    ins.set_xlim(14.0, 18.0)
-    ins.set_title("start, T 14 ... 18", fontsize=8)
-    ins.tick_params(labelsize=7)
-    ins.grid(True, lw=0.4)
+                 f"peak current {i_peak:.2f} I_r = {i_peak * b['I_Th']:.0f} A", loc="left", fontsize=10)
+    ax.set_ylabel(f"per unit: I on {b['I_Th']:.0f} A, M on {b['M_Th'] / 1e3:.2f} kN·m,\nω on {b['n_Th']:.0f} rpm")
+    # over T > 22, where the curves lie below 1.1
+    _zoom(ax, T, [(res[n], dict(lw=1.0)) for n in ("bowThruster.I_pu", "bowThruster.M_pu", "bowThruster.omega_pu")],
+          (14.0, 18.0), [0.56, 0.42, 0.4, 0.52], "start, T 14 ... 18")
+    # (d), (e): the supply against the class limits, and a zoom on its own scale
     ax = axs[0, 1]
-    ax.plot(T, res["bus.U_pu"], color="C0", label="U bus voltage")
-    _limit(ax, 1 - limits["quality.U_dip_limit"], f"class dip -{100 * limits['quality.U_dip_limit']:.0f} %")
-    _limit(ax, 1 + limits["quality.U_rise_limit"], f"class rise +{100 * limits['quality.U_rise_limit']:.0f} %")
-    _limit(ax, limits["protection.U_under_pu"], f"U< relay {limits['protection.U_under_pu']:.2f}", color="C1")
-    _limit(ax, 1 - limits["quality.U_band_low"], f"tolerance -{100 * limits['quality.U_band_low']:.0f} %", "0.4", ":")
-    _limit(ax, 1 + limits["quality.U_band_high"], f"tolerance +{100 * limits['quality.U_band_high']:.0f} %", "0.4", ":")
+    u = res["bus.U_pu"]
+    ax.plot(T, u, color="C0", label="U bus voltage")
+    u_lines = [1 - limits["quality.U_dip_limit"], 1 + limits["quality.U_rise_limit"], limits["protection.U_under_pu"],
+               1 - limits["quality.U_band_low"], 1 + limits["quality.U_band_high"]]
+    _limit(ax, u_lines[0], f"class dip -{100 * limits['quality.U_dip_limit']:.0f} %")
+    _limit(ax, u_lines[1], f"class rise +{100 * limits['quality.U_rise_limit']:.0f} %")
+    _limit(ax, u_lines[2], f"U< relay {limits['protection.U_under_pu']:.2f}", color="C1")
+    _limit(ax, u_lines[3], f"tolerance -{100 * limits['quality.U_band_low']:.0f} %", "0.4", ":")
+    _limit(ax, u_lines[4], f"tolerance +{100 * limits['quality.U_band_high']:.0f} %", "0.4", ":")
+    _room_above(ax, np.concatenate([u, u_lines]))
+    w = (T >= 14.0) & (T <= 20.0)
+    _zoom(ax, T, [(u, dict(color="C0", lw=1.0))], (14.0, 20.0), [0.06, 0.7, 0.9, 0.23],
+          f"zoom, T 14 ... 20: {np.min(u[w]):.3f} ... {np.max(u[w]):.3f} U_r "
+          f"(dip {100 * (1 - np.min(u[w])):.1f} %, rise {100 * (np.max(u[w]) - 1):.1f} %)")
     ax.set_title("(d) bus voltage", loc="left", fontsize=10)
     ax.set_ylabel(f"per unit of {sv['genset.U_rated']:.0f} V")
     ax = axs[1, 1]
-    ax.plot(T, res["bus.f"], color="C0", label="f bus frequency")
+    f = res["bus.f"]
+    ax.plot(T, f, color="C0", label="f bus frequency")
     f_class, f_under = f_r * (1 - limits["quality.f_dev_limit"]), f_r * limits["protection.f_under_pu"]
+    f_lines = [f_class, f_under, f_r * limits["protection.f_over_pu"], f_r * (1 - limits["quality.f_band"]),
+               f_r * (1 + limits["quality.f_band"])]
     if abs(f_class - f_under) < 1e-9:
         _limit(ax, f_class, f"class -{100 * limits['quality.f_dev_limit']:.0f} % = f< relay {f_under:.1f} Hz")
     else:
         _limit(ax, f_class, f"class -{100 * limits['quality.f_dev_limit']:.0f} %")
         _limit(ax, f_under, f"f< relay {f_under:.1f} Hz", "C1")
-    _limit(ax, f_r * limits["protection.f_over_pu"], f"f> relay {f_r * limits['protection.f_over_pu']:.1f} Hz", "C1")
-    _limit(ax, f_r * (1 - limits["quality.f_band"]), f"tolerance -{100 * limits['quality.f_band']:.0f} %", "0.4", ":")
-    _limit(ax, f_r * (1 + limits["quality.f_band"]), f"tolerance +{100 * limits['quality.f_band']:.0f} %", "0.4", ":")
+    _limit(ax, f_lines[2], f"f> relay {f_lines[2]:.1f} Hz", "C1")
+    _limit(ax, f_lines[3], f"tolerance -{100 * limits['quality.f_band']:.0f} %", "0.4", ":")
+    _limit(ax, f_lines[4], f"tolerance +{100 * limits['quality.f_band']:.0f} %", "0.4", ":")
+    _room_above(ax, np.concatenate([f, f_lines]))
+    _zoom(ax, T, [(f, dict(color="C0", lw=1.0))], (14.0, 20.0), [0.06, 0.7, 0.9, 0.23],
+          f"zoom, T 14 ... 20: {np.min(f[w]):.2f} ... {np.max(f[w]):.2f} Hz "
+          f"({np.min(f[w]) - f_r:+.2f} / {np.max(f[w]) - f_r:+.2f} Hz)")
     ax.set_title("(e) bus frequency", loc="left", fontsize=10)
     ax.set_ylabel("Hz")
     ax = axs[2, 1]
@@ -331,13 +408,13 @@ def figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int, path: str) 
     for ax in axs.flat:
         ax.grid(True, lw=0.4, color="0.85")
         ax.axvline(trials.T_THRUSTER, color="0.5", lw=0.8, ls="-.")
-        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.07), ncol=3, fontsize=8, frameon=False,
-                  borderaxespad=0.0)
+        if ax is not ax_a:
+            ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.07), ncol=3, fontsize=8, frameon=False,
+                      borderaxespad=0.0)
     for ax in axs[2]:
         ax.set_xlabel(f"T = t v0 / L  (L/v0 = {length / v0:.2f} s); thruster on at T = {trials.T_THRUSTER:.0f}")
     fig.suptitle(f"Fig. 7 - mode indicators of the propulsion complex entering the turn, K_TR = {k_tr:.2f}, "
                  f"{n_online} generator set(s) on the bus (sampled every {float(np.median(np.diff(res['time']))):.2f} s; "
                  "limits dashed, tolerance band dotted)", fontsize=11)
     fig.tight_layout(rect=(0, 0, 0.93, 0.97), h_pad=3.0, w_pad=6.0)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    return fig

@@ -43,3 +43,33 @@ def test_fig6_labels_clear_of_each_other_the_arrows_and_the_circles_centre(main_
     assert sum(t.startswith("T = ") for t in texts) >= 12
     assert any("centre" in name for _, _, _, name in marked)
     assert fig_layout.clashes(fig, marked) == []
+
+
+def test_fig7_every_panel_readable_with_its_unit(main_job):
+    """Fig. 7 had M_D, M_G and I_G on top of each other in (a), the thruster's current without
+    amperes in (c), and (d)/(e) scaled to the limits with the real 0.7 % dip and +-0.6 Hz flat and
+    no zoom."""
+    md, sv, _, res7 = main_job
+    import scenarios
+
+    limits = scenarios.settings(md, {"plant.K_TR": figures.FIG7_KTR})
+    fig = figures.draw_figure7(res7, sv, limits, figures.FIG7_KTR, 2)
+    assert fig_layout.units_missing(fig) == []
+    assert fig_layout.unreadable(fig) == []
+    # the limits stay drawn: every protection setting and class limit the panels name
+    texts = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
+    for word in ("I>", "rack limit", "converter trip", "class dip", "U< relay", "f> relay", "tolerance"):
+        assert word in texts, word
+
+
+def test_thruster_current_in_amperes_on_the_motor_as_k_tr_rates_it(main_job, fmu_path):
+    """bowThruster.I (A) is bowThruster.I_pu on one base through the run, and the base (the rated
+    current at the motor's fixed voltage) grows as the rated power K_TR sets it."""
+    _, _, runs, _ = main_job
+    bases = []
+    for k, res in runs:
+        on = res["bowThruster.I_pu"] > 0.05
+        ratio = res["bowThruster.I"][on] / res["bowThruster.I_pu"][on]
+        assert np.ptp(ratio) < 1e-9 * ratio[0]
+        bases.append(ratio[0])
+    assert abs(bases[1] / bases[0] - runs[1][0] / runs[0][0]) < 1e-9
