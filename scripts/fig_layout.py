@@ -120,8 +120,8 @@ def data_lines(ax):
 
 
 def units_missing(fig) -> list[str]:
-    """The panels (titled axes with curves) whose y label names no unit; and those plotting a
-    current (a legend entry with 'current') whose label has no ampere."""
+    """The panels (titled axes with curves) whose y label names no unit (a ratio's is "(1)"); and
+    those plotting a current (a legend entry with 'current') whose label has no ampere."""
     import re
 
     out = []
@@ -130,7 +130,7 @@ def units_missing(fig) -> list[str]:
             continue
         label = ax.get_ylabel()
         words = set(re.findall(r"[^\s,;:()=/0-9.]+", label))
-        if not words & set(UNITS):
+        if not words & set(UNITS) and "(1)" not in label and "(1;" not in label:
             out.append(f"{ax.get_title(loc='left')!r}: y label {label!r} names no unit")
         names = [ln.get_label() for ln in data_lines(ax)]
         if any("current" in n for n in names) and "A" not in words:

@@ -17,10 +17,10 @@ from __future__ import annotations
 import argparse
 import io
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import progress  # noqa: E402
 import venv_python  # noqa: E402
 
 if __name__ == "__main__":
@@ -36,8 +36,11 @@ X_H = 0.45  # the example bow thruster's position, fraction of L forward of G
 
 def curves(jet: str, m_rec: float) -> np.ndarray:
     """The model's curves as a structured array (columns of the suction-curves binary)."""
-    cmd = ["cargo", "run", "-q", "--bin", "suction-curves", "--", f"--{jet}", "--m-rec", str(m_rec)]
-    out = subprocess.run(cmd, cwd=REPO, check=True, capture_output=True, text=True).stdout
+    cmd = ["cargo", "run", "--bin", "suction-curves", "--", f"--{jet}", "--m-rec", str(m_rec)]
+    # the first call compiles the binary (about a minute): cargo's own lines and a progress line
+    # every 10 s go to stderr
+    out = progress.run(cmd, f"suction_figures: cargo run --bin suction-curves --{jet} (builds it the first time)",
+                       cwd=REPO).stdout
     return np.genfromtxt(io.StringIO(out), delimiter=",", names=True)
 
 
@@ -57,35 +60,64 @@ def save(fig, path: str) -> None:
     plt.close(fig)
 
 
-def fig3(mom: np.ndarray, p10: np.ndarray, path: str) -> None:
+SPEEDS_KN = (3.0, 4.0, 5.0)  # the paper's statement: "from 3 to 5 knots"
+STATEMENT = {"T0": (0.30, 0.40, "paper: side force 30 ... 40 % at 3 ... 5 kn"),
+             "M0": (0.0, 0.50, "paper: moment at most 50 % at 3 ... 5 kn")}
+
+
+def at_speeds(mom: np.ndarray, col: str) -> list[float]:
+    """The model's ratio `col` at the statement's speeds (the nearest points of the curve)."""
+    return [float(mom[col][int(np.argmin(np.abs(mom["v_kn"] - v)))]) for v in SPEEDS_KN]
+
+
+def draw_fig3(mom: np.ndarray, p10: np.ndarray):
+    """Fig. 3: the model's side force (a) and moment (b) ratios against the speed, the paper's
+    statement drawn as the region it names (3 ... 5 kn and 30 ... 40 %, or at most 50 %), the
+    model's values at 3, 4 and 5 kn marked and said, against it; returns the figure."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
 
-    fig, axes = plt.subplots(2, 1, figsize=(8, 9), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(8, 9.5), sharex=True)
     v_s = float(mom["v_s"][0])
     for ax, col, label in ((axes[0], "T0", "a: side force  T0 = (T_Th - dT) / T_Th  (1)"),
                            (axes[1], "M0", "b: moment  M0 = (T_Th h_h - dT h_c) / (T_Th h_h)  (1)")):
-        ax.axvspan(3.0, 5.0, color="0.9", label="3 ... 5 kn (the paper's statement)")
+        lo, hi, said = STATEMENT[col]
+        ax.add_patch(Rectangle((SPEEDS_KN[0], lo), SPEEDS_KN[-1] - SPEEDS_KN[0], hi - lo, facecolor="g", alpha=0.18,
+                               edgecolor="g", lw=1.0, label=said))
         ax.plot(mom["v_kn"], mom[col], "b-", lw=2, label="model: (19), (21) with (18), momentum v_s; recovery m > 1")
         ax.plot(p10["v_kn"], p10[col], "b--", lw=1, label=f"same, the paper's jet speed (10), v_s = {p10['v_s'][0]:.2f} m/s")
+        vals = at_speeds(mom, col)
+        ax.plot(SPEEDS_KN, vals, "o", color="C3", ms=6, zorder=5,
+                label="model at 3 / 4 / 5 kn: " + " / ".join(f"{v:.2f}" for v in vals))
         ax.set_ylabel(label)
         ax.set_ylim(0.0, 1.1)
         ax.axhline(1.0, color="k", lw=0.5)
         ax.grid(True, alpha=0.4)
         speed_axis(ax, v_s)
-    axes[0].axhspan(0.30, 0.40, color="g", alpha=0.15, label="paper: 30 ... 40 % at 3 ... 5 kn")
-    axes[0].axhline(0.25, color="r", lw=0.8, ls=":", label="test limits 0.25 / 0.44")
-    axes[0].axhline(0.44, color="r", lw=0.8, ls=":")
     fit = mom["m"] <= 1.0
-    axes[1].plot(mom["v_kn"][fit], mom["M0_p20"][fit], "k:", lw=1.5, label="paper's direct fit (20), m <= 1 (least 0.58)")
-    axes[1].axhline(0.50, color="g", lw=0.8, label="paper: at most 50 % at 3 ... 5 kn")
-    axes[1].axhline(0.60, color="r", lw=0.8, ls=":", label="test limit 0.60")
+    least = float(mom["M0_p20"][fit].min())
+    axes[1].plot(mom["v_kn"][fit], mom["M0_p20"][fit], "k:", lw=1.5, label=f"paper's direct fit (20), m <= 1 (least {least:.2f})")
+    m0 = at_speeds(mom, "M0")
+    inside = [v for v in at_speeds(mom, "T0") if 0.30 <= v <= 0.40]
+    axes[0].set_title(f"{len(inside)} of the 3 speeds inside the paper's 30 ... 40 %", fontsize=9)
+    axes[1].set_title(f"the paper's equations give {min(m0):.2f} ... {max(m0):.2f} (its fit (20) at least {least:.2f}): "
+                      "above its 'at most 50 %'", fontsize=9)
     axes[1].set_xlabel("ship speed v through the water (kn)  — bow thruster at h_h = 0.45 L, full pitch, straight course")
     for ax in axes:
         ax.legend(fontsize=7, loc="lower right")
     fig.suptitle("Fig. 3 (after Yarovenko et al.): bow thruster under way, ratios to the values at rest")
-    save(fig, path)
+    fig.tight_layout()
+    return fig
+
+
+def fig3(mom: np.ndarray, p10: np.ndarray, path: str) -> None:
+    import matplotlib.pyplot as plt
+
+    fig = draw_fig3(mom, p10)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def fig4(mom: np.ndarray, m_rec: float, path: str) -> None:

@@ -73,3 +73,35 @@ def test_thruster_current_in_amperes_on_the_motor_as_k_tr_rates_it(main_job, fmu
         assert np.ptp(ratio) < 1e-9 * ratio[0]
         bases.append(ratio[0])
     assert abs(bases[1] / bases[0] - runs[1][0] / runs[0][0]) < 1e-9
+
+
+def test_fig3_draws_the_papers_statement_not_the_test_suites_bounds():
+    """Fig. 3 drew the test suite's bounds (0.25 / 0.44 / 0.60) as lines in a user's figure: it
+    draws the paper's statement as the region it names (3 ... 5 kn; 30 ... 40 % side force, at most
+    50 % moment) and the model's values at 3 / 4 / 5 kn against it. The curves here are made up
+    (a dip to 0.3 and 0.55): the check is of the drawing, the values are scripts/suction_figures.py's."""
+    import suction_figures
+    from matplotlib.patches import Rectangle
+
+    v = np.linspace(0.0, 16.0, 321)
+    dip = np.exp(-((v - 4.0) / 2.5) ** 2)
+    names = ("v_kn", "m", "v_s", "T0", "M0", "M0_p20")
+    mom = np.rec.fromarrays([v, v * 0.5144 / 5.12, np.full_like(v, 5.12), 1 - 0.7 * dip, 1 - 0.45 * dip,
+                             1 - 0.42 * dip], names=names)
+    p10 = np.rec.fromarrays([v, v * 0.5144 / 2.4, np.full_like(v, 2.4), 1 - 0.7 * dip, 1 - 0.5 * dip,
+                             1 - 0.42 * dip], names=names)
+    fig = suction_figures.draw_fig3(mom, p10)
+    for ax, (lo, hi) in zip(fig.axes[:2], ((0.30, 0.40), (0.0, 0.50))):
+        regions = [p for p in ax.patches if isinstance(p, Rectangle) and "paper" in p.get_label()]
+        assert len(regions) == 1
+        x0, y0 = regions[0].get_xy()
+        assert (x0, x0 + regions[0].get_width()) == (3.0, 5.0)
+        assert abs(y0 - lo) < 1e-12 and abs(y0 + regions[0].get_height() - hi) < 1e-12
+        # no horizontal line but the one at rest (1.0): the bounds of tests/python/test_suction.py are gone
+        flat = [ln for ln in ax.get_lines() if len(set(np.round(ln.get_ydata(), 9))) == 1]
+        assert [float(ln.get_ydata()[0]) for ln in flat] == [1.0]
+        marks = [ln for ln in ax.get_lines() if "model at 3 / 4 / 5 kn" in ln.get_label()]
+        assert len(marks) == 1 and list(marks[0].get_xdata()) == [3.0, 4.0, 5.0]
+    said = fig.axes[1].get_title()
+    assert "0.55" in said and "above" in said  # 1 - 0.45 at 4 kn: the model's least moment, said
+    assert fig_layout.units_missing(fig) == []
