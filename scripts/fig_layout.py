@@ -187,3 +187,62 @@ def unreadable(fig, flat=0.2, coincide=0.01, zoom_fill=0.5) -> list[str]:
                 if not parted:
                     out.append(f"{name!r}: {a.get_label()!r} and {b.get_label()!r} on top of each other")
     return out
+
+
+def _is_hline(ln) -> bool:
+    """A limit line drawn by axhline (x in axes fraction 0 ... 1)."""
+    return list(ln.get_xdata()) == [0, 1] and ln.get_transform() is not ln.axes.transData
+
+
+def legends_over_data(fig) -> list[str]:
+    """The legends that cover a data point (of a curve or a marker) of their axes."""
+    import numpy as np
+
+    r = renderer(fig)
+    out = []
+    for ax in fig.axes:
+        leg = ax.get_legend()
+        if leg is None:
+            continue
+        b = leg.get_window_extent(r)
+        for ln in ax.get_lines():
+            if _is_hline(ln) or not len(ln.get_xdata()):
+                continue
+            xy = np.column_stack([np.asarray(ln.get_xdata(), float), np.asarray(ln.get_ydata(), float)])
+            px = ln.get_transform().transform(xy)
+            if np.any((px[:, 0] > b.x0) & (px[:, 0] < b.x1) & (px[:, 1] > b.y0) & (px[:, 1] < b.y1)):
+                out.append(f"{ax.get_title(loc='left') or ax.get_title() or ax.get_ylabel()!r}: the legend covers "
+                           f"{ln.get_label()!r}")
+    return out
+
+
+def limits_outside(fig) -> list[str]:
+    """The limit lines (axhline) outside their panel's y-range, where no reader sees them."""
+    out = []
+    for ax in fig.axes:
+        lo, hi = ax.get_ylim()
+        for ln in ax.get_lines():
+            y = float(ln.get_ydata()[0]) if _is_hline(ln) else None
+            if y is not None and not lo < y < hi:
+                out.append(f"{ax.get_ylabel()!r}: {ln.get_label()!r} at {y:g} outside {lo:g} ... {hi:g}")
+    return out
+
+
+def empty_panels(fig, floor=1e-6) -> list[str]:
+    """The panels whose curves do not move (all within `floor` in their own unit): nothing to read."""
+    out = []
+    for ax in fig.axes:
+        lines = data_lines(ax)
+        if lines and _span(lines) < floor:
+            out.append(f"{ax.get_ylabel()!r}: its curves span {_span(lines):.2g}")
+    return out
+
+
+def frame_fill(ax) -> tuple[float, float]:
+    """How much of the axes' x- and y-range the curves fill (0 ... 1 each)."""
+    import numpy as np
+
+    lines = [ln for ln in data_lines(ax)]
+    xs = np.concatenate([np.asarray(ln.get_xdata(), float) for ln in lines])
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    return float(np.ptp(xs) / (x1 - x0)), _span(lines) / (y1 - y0)

@@ -100,7 +100,8 @@ MAN = ["maneuver.advance", "maneuver.transfer", "maneuver.tactical_diameter", "m
        "maneuver.time_overshoot1", "maneuver.zigzag_switches", "maneuver.azimuth_cmd", "maneuver.head_reach",
        "maneuver.lateral_deviation", "maneuver.time_to_stop"]
 MORE = ["propulsion[1].P_brake", "propulsion[2].P_brake", "maneuver.P_brake_max", "propulsion[1].azimuth", "propulsion[1].omega_pu", "propulsion[2].omega_pu", "sternThruster.I_pu", "sternThruster.P_in",
-        "maneuver.rudder_cmd", "maneuver.zigzag_by_rudder", "rudder.angle", "propulsionMotor.omega_rated", "ship.B"]
+        "maneuver.rudder_cmd", "maneuver.zigzag_by_rudder", "rudder.angle", "propulsionMotor.omega_rated", "ship.B",
+        "protection.P_rated"]
 
 
 def start_of(md, name):

@@ -105,3 +105,74 @@ def test_fig3_draws_the_papers_statement_not_the_test_suites_bounds():
     said = fig.axes[1].get_title()
     assert "0.55" in said and "above" in said  # 1 - 0.45 at 4 kn: the model's least moment, said
     assert fig_layout.units_missing(fig) == []
+
+
+@pytest.fixture(scope="module")
+def trials_run(fmu_path):
+    """The example vessel's turning circle, 10/10 zig-zag and crash stop, as scripts/run-trial runs them."""
+    import run_trial
+
+    md = fmpy.read_model_description(str(fmu_path))
+    out = {}
+    for m in ("turning", "zigzag", "crash-stop"):
+        _, trial, res = run_trial.indicators(["--maneuver", m, "--fmu", str(fmu_path)])
+        length = float(trial.starts.get("ship.L", maneuver.start_value(md, "ship.L")))
+        out[m] = (trial, res, md, length, run_trial.fmu_indicators(res[-1], length))
+    return out
+
+
+def test_trial_tracks_tactical_diameter_at_180_deg_zigzag_strip_filled_with_overshoots(trials_run):
+    """The tactical diameter was drawn at the start's latitude; the zig-zag as a 30 L strip in a
+    +-17 L frame without its overshoots; legends over the data."""
+    import standard_trials as st
+    import trial_plots
+
+    trial, res, md, length, ind = trials_run["turning"]
+    fig = trial_plots.track_figure(trial, res, md, length, ind, None)
+    line = [ln for ln in fig.axes[0].get_lines() if ln.get_label().startswith("tactical diameter")]
+    assert len(line) == 1
+    # its ends, back in the initial-course frame: along = where the heading has turned 180 deg
+    i0 = int(np.searchsorted(res["time"], trial.t_start - 1e-9))
+    x0, y0, p0 = (float(res[n][i0]) for n in ("ship.x", "ship.y", "ship.psi"))
+    east, north = np.asarray(line[0].get_xdata()) * length, np.asarray(line[0].get_ydata()) * length
+    along = (north - x0) * np.cos(p0) + (east - y0) * np.sin(p0)
+    i180 = i0 + int(np.nonzero(np.abs(res["ship.psi"][i0:] - p0) >= np.pi)[0][0])
+    a180 = (res["ship.x"][i180] - x0) * np.cos(p0) + (res["ship.y"][i180] - y0) * np.sin(p0)
+    assert np.allclose(along, a180, atol=1e-6 * length) and abs(a180) > 0.5 * length
+    across = -(north - x0) * np.sin(p0) + (east - y0) * np.cos(p0)
+    assert abs(np.ptp(across) / length - ind["tactical_diameter_L"]) < 1e-9
+    assert fig_layout.legends_over_data(fig) == []
+
+    trial, res, md, length, ind = trials_run["zigzag"]
+    fig = trial_plots.track_figure(trial, res, md, length, ind, None)
+    fill_x, fill_y = fig_layout.frame_fill(fig.axes[0])
+    assert fill_x > 0.8 and fill_y > 0.6, (fill_x, fill_y)
+    marks = [ln.get_label() for ln in fig.axes[0].get_lines() if "overshoot" in ln.get_label()]
+    assert len(marks) == 2 and f"{ind['overshoot1_deg']:.2f} deg" in marks[0]
+    # the marks sit at the heading's extremes, where the FMU's time of the first overshoot says
+    k1 = trial_plots.zigzag_extremes(res, trial)[0]
+    assert abs(res["time"][k1] - trial.t_start - float(res["maneuver.time_overshoot1"][-1])) <= 1.01 * np.median(np.diff(res["time"]))
+    ref = st.zigzag_from_track(res, trial.t_start, np.radians(trial.info["angle_deg"]), trial.info["sign"])
+    assert abs(np.degrees(ref["overshoot1"]) - ind["overshoot1_deg"]) < 0.05
+    assert fig_layout.legends_over_data(fig) == []
+
+
+def test_trial_time_histories_limits_in_range_panels_not_empty_relays_beside_their_currents(trials_run):
+    """The crash stop's heading panel was empty (1e-16 deg), the reverse-power line outside the
+    y-range, the generator's I> line over the motors' currents (read as a violation), legends over
+    the data."""
+    import trial_plots
+
+    for m in ("zigzag", "crash-stop"):
+        trial, res, md, length, ind = trials_run[m]
+        fig = trial_plots.time_figure(trial, res, md, length, ind, None)
+        assert fig_layout.empty_panels(fig) == [], m
+        assert fig_layout.limits_outside(fig) == [], m
+        assert fig_layout.legends_over_data(fig) == [], m
+        for ax in fig.axes:
+            labels = [ln.get_label() for ln in ax.get_lines() if not ln.get_label().startswith("_")]
+            if any("I>" in lab for lab in labels):  # the generator's relay only over generator currents
+                assert all("generator" in lab for lab in labels), labels
+        if m == "crash-stop":
+            rev = [ln for ax in fig.axes for ln in ax.get_lines() if "reverse-power" in ln.get_label()]
+            assert len(rev) == 1 and float(rev[0].get_ydata()[0]) < -50.0  # kW: -0.08 of the set's rating
