@@ -176,3 +176,44 @@ def test_trial_time_histories_limits_in_range_panels_not_empty_relays_beside_the
         if m == "crash-stop":
             rev = [ln for ax in fig.axes for ln in ax.get_lines() if "reverse-power" in ln.get_label()]
             assert len(rev) == 1 and float(rev[0].get_ydata()[0]) < -50.0  # kW: -0.08 of the set's rating
+
+
+def _sweep_frame(k_tr, alpha, u_use):
+    import pandas as pd
+
+    rows = [{"plant.K_TR": k, "alpha": a, "D_C_L": 4.0 / (k * 10) + a, "U_limit_use": u_use(k, a),
+             "f_limit_use": 0.8 * k} for k in k_tr for a in alpha]
+    return pd.DataFrame(rows), {"plant.K_TR": list(k_tr), "alpha": list(alpha)}
+
+
+def test_sweep_maps_say_red_only_where_a_red_limit_is_drawn_and_no_contours_over_six_points():
+    """The sweep's map said 'class limit (red line)' with no red line (the grid stayed below the
+    limit) and drew contours over 6 points."""
+    import sweep_maps
+    from matplotlib.contour import ContourSet
+    from matplotlib.patches import Rectangle
+
+    # 3 x 2 points, the voltage's use crossing 1 at one point only, the frequency's never
+    df, axes = _sweep_frame((0.1, 0.15, 0.2), (0.3, 0.5), lambda k, a: 5.5 * k * (1 + a))
+    ((tag, fig),) = sweep_maps.draw(df, axes)
+    assert tag == "all"
+    for ax, col in zip(fig.axes[:3], ("D_C_L", "U_limit_use", "f_limit_use")):
+        assert not any(isinstance(c, ContourSet) for c in ax.collections), col
+        written = sorted(t.get_text() for t in ax.texts)
+        assert written == sorted(f"{v:.2f}" for v in df[col]), col
+        red = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_gid() == "limit"]
+        title = ax.get_title()
+        if col == "D_C_L":
+            assert not red and "limit" not in title
+        else:
+            over = int((df[col] >= 1.0).sum())
+            assert len(red) == over and (("red" in title) == (over > 0)), (col, title)
+            assert over > 0 or "not reached" in title
+    # 4 x 4 points: contours, the grid's points dotted, the red contour where the use crosses 1
+    df, axes = _sweep_frame((0.05, 0.1, 0.15, 0.2), (0.2, 0.3, 0.4, 0.5), lambda k, a: 5.5 * k * (1 + a))
+    ((_, fig),) = sweep_maps.draw(df, axes)
+    ax_u, ax_f = fig.axes[1], fig.axes[2]
+    assert any(c.get_gid() == "limit" for c in ax_u.collections) and "red" in ax_u.get_title()
+    assert not any(c.get_gid() == "limit" for c in ax_f.collections) and "red" not in ax_f.get_title()
+    dots = [ln for ln in ax_u.get_lines() if ln.get_label() == "grid points"]
+    assert len(dots) == 1 and len(dots[0].get_xdata()) == 16
