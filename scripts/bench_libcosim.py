@@ -45,6 +45,50 @@ def run(fmu: str, t_end: float, rtol: float, instances: int, method: int) -> flo
     return wall
 
 
+TITLES = {"simulated time (s)": "(a) against the simulated time: 1 instance, rtol 1e-6",
+          "solver.rtol (1)": "(b) against the tolerance: 389.4 s, 1 instance",
+          "instances (1)": "(c) against the instances: 100 s each, rtol 1e-6"}
+CAPTION = ("What it shows: the wall time one libcosim run of the FMU takes (the best of {repeats} run(s) per point), "
+           "with the default solver (method 0, Runge-Kutta-Merson) and the stiff one (method 1, Rosenbrock "
+           "ROS34PW2), as one quantity varies. How to read it: (a) a constant cost per simulated second is a "
+           "straight line through 0; points below the dashed line run faster than 10,000 x real time. (b) A flat "
+           "line: the tolerance does not set the cost (RKM's step is held by stability, ROS34PW2's by the 0.1 s "
+           "communication step). (c) A straight line: each instance costs the same, the instances run one after "
+           "the other. Wall times move with the machine's load (a loaded machine scatters the points; the "
+           "instruction counts of scripts/bench --callgrind do not move); docs/performance.md section 7.")
+
+
+def draw(results: dict, repeats: int):
+    """The three panels of the plot with their caption; returns the figure."""
+    import textwrap
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(14, 5.6))
+    for ax, (sweep, rows) in zip(axes, results.items()):
+        x = [r[0] for r in rows]
+        ax.plot(x, [r[1] * 1e3 for r in rows], "o-", label="solver.method = 0 (RKM)")
+        ax.plot(x, [r[2] * 1e3 for r in rows], "s-", label="solver.method = 1 (ROS34PW2)")
+        if sweep.startswith("simulated"):
+            ax.plot(x, [t / 1e4 * 1e3 for t in x], "k--", label="10,000 × real time")
+        if sweep.startswith("solver.rtol"):
+            ax.set_xscale("log")
+        ax.set_title(TITLES.get(sweep, sweep), fontsize=10, loc="left")
+        ax.set_xlabel(sweep)
+        ax.set_ylabel("wall time (ms)")
+        ax.set_ylim(bottom=0)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, loc="best")
+    fig.suptitle("ElectricShip FMU in libcosim: wall time, 0.1 s communication step, alpha_set = 0.3")
+    fig.text(0.01, 0.01, "\n".join(textwrap.wrap(CAPTION.format(repeats=repeats), 190)), fontsize=8.5,
+             va="bottom", ha="left")
+    fig.tight_layout(rect=(0, 0.16, 1, 1))
+    return fig
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -64,7 +108,7 @@ def main() -> int:
     sweeps = {
         "simulated time (s)": [(t, (t, 1e-6, 1)) for t in (50.0, 100.0, 200.0, 389.4)],
         "solver.rtol (1)": [(r, (389.4, r, 1)) for r in (1e-4, 1e-5, 1e-6, 1e-7)],
-        "instances": [(n, (100.0, 1e-6, n)) for n in (1, 2, 4, 8)],
+        "instances (1)": [(n, (100.0, 1e-6, n)) for n in (1, 2, 4, 8)],
     }
     results = {}
     print("libcosim, propulsion start at alpha_set = 0.3, 0.1 s communication step; wall = best of", a.repeats)
@@ -80,27 +124,7 @@ def main() -> int:
         results[sweep] = rows
     if a.no_plot:
         return 0
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
-    for ax, (sweep, rows) in zip(axes, results.items()):
-        x = [r[0] for r in rows]
-        ax.plot(x, [r[1] * 1e3 for r in rows], "o-", label="solver.method = 0 (RKM)")
-        ax.plot(x, [r[2] * 1e3 for r in rows], "s-", label="solver.method = 1 (ROS34PW2)")
-        if sweep.startswith("simulated"):
-            ax.plot(x, [t / 1e4 * 1e3 for t in x], "k--", label="10,000 × real time (limit)")
-        if sweep.startswith("solver.rtol"):
-            ax.set_xscale("log")
-        ax.set_xlabel(sweep)
-        ax.set_ylabel("wall time (ms)")
-        ax.set_ylim(bottom=0)
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle("ElectricShip FMU in libcosim: wall time, 0.1 s communication step, alpha_set = 0.3")
-    fig.tight_layout()
+    fig = draw(results, a.repeats)
     os.makedirs(a.out, exist_ok=True)
     path = os.path.join(a.out, "bench_libcosim.png")
     fig.savefig(path, dpi=110)

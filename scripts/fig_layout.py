@@ -111,7 +111,7 @@ def clashes(fig, markers=()) -> list[str]:
     return out
 
 
-UNITS = ("A", "V", "Hz", "kN·m", "N·m", "rpm", "m/s", "rad/s", "kW", "MW", "m", "s", "deg", "°", "L", "%", "kN")
+UNITS = ("A", "V", "Hz", "kN·m", "N·m", "rpm", "m/s", "rad/s", "kW", "MW", "m", "s", "ms", "µs", "deg", "°", "L", "%", "kN")
 
 
 def data_lines(ax):

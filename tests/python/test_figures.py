@@ -217,3 +217,21 @@ def test_sweep_maps_say_red_only_where_a_red_limit_is_drawn_and_no_contours_over
     assert not any(c.get_gid() == "limit" for c in ax_f.collections) and "red" not in ax_f.get_title()
     dots = [ln for ln in ax_u.get_lines() if ln.get_label() == "grid points"]
     assert len(dots) == 1 and len(dots[0].get_xdata()) == 16
+
+
+def test_bench_libcosim_plot_explains_itself():
+    """out/bench_libcosim.png had three panels and no word on what they show: each panel is titled
+    by its sweep and the figure carries a caption that reads each (the wall times here are made up:
+    the check is of the drawing)."""
+    import bench_libcosim
+
+    results = {"simulated time (s)": [(t, t * 7e-4, t * 5e-4) for t in (50.0, 100.0, 200.0, 389.4)],
+               "solver.rtol (1)": [(r, 0.27, 0.2) for r in (1e-4, 1e-5, 1e-6, 1e-7)],
+               "instances (1)": [(n, n * 0.07, n * 0.06) for n in (1, 2, 4, 8)]}
+    fig = bench_libcosim.draw(results, 3)
+    panels = fig.axes[:3]
+    assert [ax.get_title(loc="left")[:3] for ax in panels] == ["(a)", "(b)", "(c)"]
+    caption = " ".join(t.get_text() for t in fig.texts).replace("\n", " ")
+    assert all(k in caption for k in ("(a)", "(b)", "(c)", "best of 3", "10,000 x real time"))
+    assert fig_layout.units_missing(fig) == [] and all(ax.get_xlabel() for ax in panels)
+    assert fig_layout.legends_over_data(fig) == []
