@@ -93,3 +93,25 @@ def test_the_ecos_example_ends_where_fmpy_ends(fmu_path, new_sim):
         sim.step(0.5)
     assert result["time"] == pytest.approx(20.0, rel=1e-12)
     assert result["end"] == {name: sim.get(name) for name in result["end"]}
+
+
+def readme_snippet(heading: str) -> str:
+    """The first ```python block after the README's `heading`."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    return text.split(heading, 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+
+
+def test_the_readme_libcosim_snippet_is_quiet(fmu_path):
+    """The README's libcosim snippet printed 110 lines of libcosim's DEBUG log; it sets the log
+    level to ERROR and prints nothing, and says how to get the log back."""
+    run("libcosim_osp.py")  # builds target/examples/Telegraph.fmu, which the configuration names
+    code = readme_snippet("### libcosim (OSP)")
+    assert "log_output_level(CosimLogLevel.ERROR)" in code
+    proc = subprocess.run([sys.executable, "-c", code + "\nassert ex.status().current_time == 20 * 10**9\n"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert (proc.stdout + proc.stderr).strip() == "", (proc.stdout + proc.stderr)[:2000]
+    # and without the level, the log the README warns of: libcosim's default is verbose
+    loud = code.replace("log_output_level(CosimLogLevel.ERROR)", "pass")
+    proc = subprocess.run([sys.executable, "-c", loud], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert len((proc.stdout + proc.stderr).splitlines()) > 50
