@@ -18,9 +18,9 @@
 //! it amplifies a difference in the last bit of the interval's end into a different sequence
 //! of accepted and rejected sub-steps, which moves results by the order of the tolerance: a
 //! host that passes `h = t_(n+1) − t_n` computed from `t_n = n·0.1` (steps that differ in the
-//! last bits) and one that passes `h = 0.1` gave `propulsion[1].M_pu` 1.9e-6 relative apart
-//! after 40 s at rtol 1e-6, and 3.7e-5 at the end of the paper's maneuver (389 s, host's
-//! `t += 0.1` against `t_n = n·0.1`; measured through fmpy). The FMU therefore
+//! last bits) and one that passes `h = 0.1`, or sums `t += 0.1`, would get different results
+//! (the differences measured: docs/fmi-reference.md, "The end of the step is snapped"). The
+//! FMU therefore
 //! 1. keeps its own time and snaps the host's `currentCommunicationPoint` to it when they
 //!    agree within `time_tolerance` (1e-9 relative; FMI 2.0.4 §4.2.2 asks the master to pass
 //!    the slave's current time, so a larger mismatch is refused): the host's accumulated
@@ -31,12 +31,12 @@
 //!    by the host's rounding (a few units in the last place) ends at the same, correctly
 //!    rounded decimal time, so the slave's time stays on the host's decimal grid (after 50
 //!    steps of 0.1 it stands at exactly 5, where the host's sum is 4.999999999999998) and the
-//!    results do not depend on the rounding: they are bit-identical (the paper's maneuver:
-//!    3.7e-5 → 0). A time that is not such a decimal (steps of 1/3 s) is left as it is, and
-//!    there the host's rounding still shows. What stays is the integration error itself: at
-//!    rtol 1e-6 the end value of `propulsion[1].M_pu` moved by 1.6e-4 relative with the snap
-//!    (another, equally valid sequence of sub-steps), the size of the differences the
-//!    rounding used to cause between hosts.
+//!    results do not depend on the rounding: they are bit-identical (`tests/handles.rs`
+//!    pins it). A time that is not such a decimal (steps of 1/3 s) is left as it is, and
+//!    there the host's rounding still shows. What stays is the integration error itself: the
+//!    snap picks another, equally valid sequence of sub-steps, which moves a result by the
+//!    order of the tolerance once, the size of the differences the rounding used to cause
+//!    between hosts.
 
 //!
 //! # Small steps
