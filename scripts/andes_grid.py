@@ -26,6 +26,7 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import tempfile
 from dataclasses import dataclass, field
 
 if __name__ == "__main__":
@@ -47,7 +48,9 @@ Z_BASE = U_RATED ** 2 / S_GEN  # ohm: per unit of ANDES's admittance = 1/Z_BASE 
 def _andes():
     import andes
 
-    andes.config_logger(stream_level=40)
+    # no log file: ANDES's default writes one into a new <tmp>/andes-* folder per call (up to
+    # 7 MB for the maneuver), left behind; a log_path of its own, else it makes that folder anyway
+    andes.config_logger(stream_level=40, file=False, log_path=tempfile.gettempdir())
     return andes
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+import weakref
 
 if __name__ == "__main__":
     import venv_python
@@ -23,10 +24,14 @@ class ShipFmu:
     """An instantiated ElectricShip (fmpy FMU2Slave) with get/set by variable name (SI units,
     as the model description declares them)."""
 
-    def __init__(self, fmu: str, name: str = "ship"):
+    def __init__(self, fmu: str, name: str = "ship", workdir: str | None = None):
+        """`workdir`: where the FMU is unpacked (a fresh folder inside it; default the system's
+        temporary folder). The folder goes with close(), or with the instance or the process
+        where close() is never called (a Dask worker's kept instance)."""
         self.md = fmpy.read_model_description(fmu, validate=False)
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self._dir = tempfile.mkdtemp(prefix="electricship_")
+        self._dir = tempfile.mkdtemp(prefix="electricship_", dir=workdir)
+        self._cleanup = weakref.finalize(self, shutil.rmtree, self._dir, True)
         fmpy.extract(fmu, self._dir)
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self._dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
@@ -84,7 +89,7 @@ class ShipFmu:
     def close(self) -> None:
         self.slave.terminate()
         self.slave.freeInstance()
-        shutil.rmtree(self._dir, ignore_errors=True)
+        self._cleanup()
 
 
 def default_fmu() -> str:

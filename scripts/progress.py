@@ -13,26 +13,31 @@ if __name__ == "__main__":
     venv_python.library_module(__doc__)
 
 import contextlib
+import os
 import subprocess
 import sys
 import threading
 import time
 
-EVERY = 10.0  # s: the longest silence a command allows itself
+# s: the longest silence a command allows itself (the tests shorten it to check a short run)
+EVERY = float(os.environ.get("ELECTRICSHIP_PROGRESS_EVERY", "10"))
 
 
 @contextlib.contextmanager
-def heartbeat(what: str, every: float = EVERY, stream=None):
-    """Prints '<what>: still running (N s)' every `every` seconds until the block ends; the first
-    line at once, so a reader knows what the wait is for."""
+def heartbeat(what: str, every: float | None = None, stream=None, status=None):
+    """Prints '<what>: still running (N s)' every `every` seconds (default EVERY) until the block
+    ends, with `status()` appended where given (e.g. the simulated time reached); the first line
+    at once, so a reader knows what the wait is for."""
     out = stream or sys.stdout
+    every = EVERY if every is None else every
     start = time.monotonic()
     stop = threading.Event()
     print(f"{what} ...", file=out, flush=True)
 
     def beat():
         while not stop.wait(every):
-            print(f"{what}: still running ({time.monotonic() - start:.0f} s)", file=out, flush=True)
+            more = f", {status()}" if status else ""
+            print(f"{what}: still running ({time.monotonic() - start:.0f} s{more})", file=out, flush=True)
 
     t = threading.Thread(target=beat, daemon=True)
     t.start()
@@ -43,7 +48,7 @@ def heartbeat(what: str, every: float = EVERY, stream=None):
         t.join()
 
 
-def run(cmd, what: str, every: float = EVERY, **kw) -> subprocess.CompletedProcess:
+def run(cmd, what: str, every: float | None = None, **kw) -> subprocess.CompletedProcess:
     """Runs `cmd` with its stdout captured (returned as text) and its stderr passed through (cargo
     and pip print their progress there), under a heartbeat; raises CalledProcessError on failure."""
     with heartbeat(what, every, stream=sys.stderr):

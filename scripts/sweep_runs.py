@@ -28,14 +28,15 @@ PSEUDO = ("alpha", "n_online")  # axes that are inputs, not parameters
 _INSTANCES: dict = {}  # FMU path -> [ShipFmu, runs done]: one instance per process
 
 
-def instance(fmu: str) -> list:
+def instance(fmu: str, workdir: str | None = None) -> list:
+    """This process's instance of `fmu`, unpacked into `workdir` (default the temporary folder)."""
     entry = _INSTANCES.get(fmu)
     if entry is None:
-        entry = _INSTANCES[fmu] = [ShipFmu(fmu, "sweep"), 0]
+        entry = _INSTANCES[fmu] = [ShipFmu(fmu, "sweep", workdir), 0]
     return entry
 
 
-def run_point(fmu: str, point: dict) -> dict:
+def run_point(fmu: str, point: dict, workdir: str | None = None) -> dict:
     """The paper's maneuver at `point` ({axis: value}) started under way: both telegraphs at
     `alpha` (default 0.3) and `n_online` sets (default 2) from t = 0 in the telegraph's steady
     operating point (vessel.u_start = alpha v0, the steady start's first guess, init.steady:
@@ -43,8 +44,9 @@ def run_point(fmu: str, point: dict) -> dict:
     +PD_max, to T = 40. A point that sets `vessel.u_start` itself keeps it (0: from rest, the
     run-up's figures as before the steady start); alpha = 0 starts from rest. Returns the point with the FMU's indicators (D_C and the tactical
     diameter in ship lengths, the quality.* margins) and `instance_runs`, how many runs this
-    process's instance has made (1 = a new instance)."""
-    entry = instance(fmu)
+    process's instance has made (1 = a new instance). `workdir`: where a new instance unpacks
+    the FMU."""
+    entry = instance(fmu, workdir)
     ship = entry[0]
     ship.reset()
     entry[1] += 1
@@ -106,4 +108,5 @@ def run_shipped_point(shipped: str, point: dict) -> dict:
         raise RuntimeError(f"scripts/sweep: worker {worker.address} runs {worker.state.nthreads} threads; the sweep "
                            "keeps one FMU instance per process: start it with `dask worker --nthreads 1` "
                            "(and --nworkers N for N processes)")
-    return run_point(os.path.join(worker.local_directory, shipped), point)
+    # the instance unpacks into the worker's own directory, which Dask removes with the worker
+    return run_point(os.path.join(worker.local_directory, shipped), point, worker.local_directory)
