@@ -1,8 +1,16 @@
+#!/usr/bin/env bash
 # Progress lines for the shell commands (scripts/setup, scripts/build-fmu, scripts/test): sourced,
 # not run. `with_heartbeat LABEL CMD...` runs CMD (its own output goes where the caller sends it)
 # and prints "[LABEL] still running (N s)" every ELECTRICSHIP_PROGRESS_EVERY seconds (default 10)
 # until CMD ends, on the stderr the script started with (a caller's `>/dev/null` or `>>log`
 # does not swallow it); returns CMD's status. scripts/progress.py does the same in Python.
+
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then  # run, not sourced: it only explains itself
+    sed -n '2,6{s/^# \{0,1\}//;p}' "$0"
+    echo
+    echo "progress.sh is a module of the scripts above, not a command of its own."
+    exit 0
+fi
 
 exec {PROGRESS_FD}>&2
 
