@@ -50,6 +50,7 @@ venv_python.ensure()
 import numpy as np  # noqa: E402
 
 import dp_cosim as d  # noqa: E402
+import progress  # noqa: E402
 
 T_SET_OFF = 120.0  # bow-start: set 2 taken off the bus (plant.n_online 2 -> 1)
 T_BOW_REQUEST = 150.0  # bow-start: ThMPC's bow-thruster command reaches ElectricShip (start request)
@@ -201,7 +202,9 @@ def main(argv: list[str]) -> int:
         if a.reuse and os.path.isfile(csv):
             results[k] = read_csv(csv)
         else:
-            results[k] = run_one(k, sc, a.trip_time)
+            # a run takes minutes in libcosim: a line at its start and one every 10 s (stderr)
+            with progress.heartbeat(f"dp-demo: run {k}, {a.duration:g} s simulated", stream=sys.stderr):
+                results[k] = run_one(k, sc, a.trip_time)
             write_csv(csv, results[k])
         figs[k] = figures(k, results[k], a.trip_time, results.get("electric"))
         if not a.json:
