@@ -19,6 +19,8 @@ if __name__ == "__main__":
 
     venv_python.library_module(__doc__)
 
+from types import SimpleNamespace
+
 import numpy as np
 
 import fig_layout
@@ -301,23 +303,10 @@ def figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int, path: str) 
     plt.close(fig)
 
 
-def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
-    """Fig. 7: the mode indicators of one run (K_TR = k_tr), with bases and permissible limits;
-    returns the figure."""
-    matplotlib, plt = _plt()
-    T = res["ship.T"]
-    b = _bases(sv, res, k_tr)
-    f_r = limits["genset.f_rated"]
-    fig = plt.figure(figsize=(15, 15))
-    gs = fig.add_gridspec(3, 2, height_ratios=(1.5, 1.0, 1.0))
-    ga = gs[0, 0].subgridspec(2, 1, hspace=0.15, height_ratios=(1.15, 1.0))
-    ax_a = fig.add_subplot(ga[0])
-    ax_i = fig.add_subplot(ga[1], sharex=ax_a)
-    axs = np.array([[ax_a, fig.add_subplot(gs[0, 1], sharex=ax_a)],
-                    [fig.add_subplot(gs[1, 0], sharex=ax_a), fig.add_subplot(gs[1, 1], sharex=ax_a)],
-                    [fig.add_subplot(gs[2, 0], sharex=ax_a), fig.add_subplot(gs[2, 1], sharex=ax_a)]])
-    # (a) the set: the torques (equal in steady state, apart while the set accelerates: zoom) and,
-    # below, its current in amperes
+def _fig7_set(ax_a, ax_i, c):
+    """(a) the set: its torques (equal in steady state, apart while the set accelerates: a zoom) and,
+    below, its current in amperes."""
+    T, res, b, sv, limits = c.T, c.res, c.b, c.sv, c.limits
     ax = ax_a
     m_d, m_g = res["genset[1].M_D_pu"], res["genset[1].M_G_pu"]
     ax.plot(T, m_d, color="C0", lw=2.2, label="M_D engine torque")
@@ -326,7 +315,7 @@ def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
     ax.set_ylim(0.0, 1.05 * limits["genset.xi_max"] + 0.05)
     _zoom(ax, T, [(m_d, dict(color="C0", lw=1.6)), (m_g, dict(color="C1", ls="--", lw=1.0))], (14.5, 18.5),
           [0.42, 0.4, 0.56, 0.44], "start: M_D - M_G accelerates the set")
-    ax.set_title("(a) generator set 1" + (" (both sets share the load equally)" if n_online > 1 else "")
+    ax.set_title("(a) generator set 1" + (" (both sets share the load equally)" if c.n_online > 1 else "")
                  + ": torques (equal in steady state)", loc="left", fontsize=10)
     ax.set_ylabel(f"per unit of\n{b['M_D'] / 1e3:.1f} kN·m")
     ax.legend(loc="center left", fontsize=8, frameon=False)
@@ -340,7 +329,11 @@ def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
     ax.legend(loc="center left", fontsize=8, frameon=False)
     ax.grid(True, lw=0.4, color="0.85")
     ax.axvline(trials.T_THRUSTER, color="0.5", lw=0.8, ls="-.")
-    ax = axs[1, 0]
+
+
+def _fig7_propulsion(ax, c):
+    """(b) propulsion motor 1 with its converter's limit and trip."""
+    T, res, b, sv, limits = c.T, c.res, c.b, c.sv, c.limits
     ax.plot(T, res["propulsion[1].I_pu"], label="I_M current")
     ax.plot(T, res["propulsion[1].M_pu"], label="M_M torque")
     ax.plot(T, res["propulsion[1].omega_pu"], label="ω_M speed")
@@ -348,20 +341,28 @@ def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
     _limit(ax, limits["protection.conv_I_pu"], f"converter trip {limits['protection.conv_I_pu']:.2f}")
     ax.set_title("(b) propulsion motor 1 (motor 2 identical)", loc="left", fontsize=10)
     ax.set_ylabel(f"per unit: I on {b['I_M']:.0f} A, M on {b['M_M'] / 1e3:.1f} kN·m,\nω on {b['w_M']:.1f} rpm")
-    ax = axs[2, 0]
+
+
+def _fig7_thruster(ax, c):
+    """(c) the bow thruster motor, its start in an inset."""
+    T, res, b, sv, limits = c.T, c.res, c.b, c.sv, c.limits
     ax.plot(T, res["bowThruster.I_pu"], label="I_Th current")
     ax.plot(T, res["bowThruster.M_pu"], label="M_Th torque")
     ax.plot(T, res["bowThruster.omega_pu"], label="ω_Th speed")
     _limit(ax, 1.0, "rated", color="0.4", ls=":")
     i_peak = float(res["bowThruster.I_max_pu"][-1])
-    ax.set_title(f"(c) bow thruster motor, {b['P_Th'] / 1e3:.0f} kW (K_TR = {k_tr:.2f}); "
+    ax.set_title(f"(c) bow thruster motor, {b['P_Th'] / 1e3:.0f} kW (K_TR = {c.k_tr:.2f}); "
                  f"peak current {i_peak:.2f} I_r = {i_peak * b['I_Th']:.0f} A", loc="left", fontsize=10)
     ax.set_ylabel(f"per unit: I on {b['I_Th']:.0f} A, M on {b['M_Th'] / 1e3:.2f} kN·m,\nω on {b['n_Th']:.0f} rpm")
     # over T > 22, where the curves lie below 1.1
     _zoom(ax, T, [(res[n], dict(lw=1.0)) for n in ("bowThruster.I_pu", "bowThruster.M_pu", "bowThruster.omega_pu")],
           (14.0, 18.0), [0.56, 0.42, 0.4, 0.52], "start, T 14 ... 18")
+
+
+def _fig7_voltage(ax, c):
+    """(d) the bus voltage against the class limits and relays, and a zoom on its own scale."""
+    T, res, b, sv, limits = c.T, c.res, c.b, c.sv, c.limits
     # (d), (e): the supply against the class limits, and a zoom on its own scale
-    ax = axs[0, 1]
     u = res["bus.U_pu"]
     ax.plot(T, u, color="C0", label="U bus voltage")
     u_lines = [1 - limits["quality.U_dip_limit"], 1 + limits["quality.U_rise_limit"], limits["protection.U_under_pu"],
@@ -378,7 +379,12 @@ def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
           f"(dip {100 * (1 - np.min(u[w])):.1f} %, rise {100 * (np.max(u[w]) - 1):.1f} %)")
     ax.set_title("(d) bus voltage", loc="left", fontsize=10)
     ax.set_ylabel(f"per unit of {sv['genset.U_rated']:.0f} V")
-    ax = axs[1, 1]
+
+
+def _fig7_frequency(ax, c):
+    """(e) the bus frequency against the class limits and relays, and a zoom on its own scale."""
+    T, res, b, sv, limits = c.T, c.res, c.b, c.sv, c.limits
+    f_r, w = c.f_r, (T >= 14.0) & (T <= 20.0)
     f = res["bus.f"]
     ax.plot(T, f, color="C0", label="f bus frequency")
     f_class, f_under = f_r * (1 - limits["quality.f_dev_limit"]), f_r * limits["protection.f_under_pu"]
@@ -398,13 +404,42 @@ def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
           f"({np.min(f[w]) - f_r:+.2f} / {np.max(f[w]) - f_r:+.2f} Hz)")
     ax.set_title("(e) bus frequency", loc="left", fontsize=10)
     ax.set_ylabel("Hz")
-    ax = axs[2, 1]
+
+
+def _fig7_vessel(ax, c):
+    """(f) the vessel's speeds and yaw rate."""
+    T, res, b, sv, limits = c.T, c.res, c.b, c.sv, c.limits
     v0, length = sv["ship.v0"], sv["ship.L"]
     ax.plot(T, res["ship.u"] / v0, label="v_x surge")
     ax.plot(T, res["ship.v"] / v0, label="v_y sway")
     ax.plot(T, res["ship.r"] * length / v0, label="Ω_Z yaw rate")
     ax.set_title("(f) vessel", loc="left", fontsize=10)
     ax.set_ylabel(f"per unit: v on v0 = {v0:.2f} m/s,\nΩ on v0/L = {v0 / length:.4f} rad/s")
+
+
+def draw_figure7(res, sv: dict, limits: dict, k_tr: float, n_online: int):
+    """Fig. 7: the mode indicators of one run (K_TR = k_tr), with bases and permissible limits;
+    returns the figure."""
+    _, plt = _plt()
+    T = res["ship.T"]
+    b = _bases(sv, res, k_tr)
+    f_r = limits["genset.f_rated"]
+    fig = plt.figure(figsize=(15, 15))
+    gs = fig.add_gridspec(3, 2, height_ratios=(1.5, 1.0, 1.0))
+    ga = gs[0, 0].subgridspec(2, 1, hspace=0.15, height_ratios=(1.15, 1.0))
+    ax_a = fig.add_subplot(ga[0])
+    ax_i = fig.add_subplot(ga[1], sharex=ax_a)
+    axs = np.array([[ax_a, fig.add_subplot(gs[0, 1], sharex=ax_a)],
+                    [fig.add_subplot(gs[1, 0], sharex=ax_a), fig.add_subplot(gs[1, 1], sharex=ax_a)],
+                    [fig.add_subplot(gs[2, 0], sharex=ax_a), fig.add_subplot(gs[2, 1], sharex=ax_a)]])
+    c = SimpleNamespace(T=T, res=res, b=b, sv=sv, limits=limits, k_tr=k_tr, n_online=n_online, f_r=f_r)
+    _fig7_set(ax_a, ax_i, c)
+    _fig7_propulsion(axs[1, 0], c)
+    _fig7_thruster(axs[2, 0], c)
+    _fig7_voltage(axs[0, 1], c)
+    _fig7_frequency(axs[1, 1], c)
+    _fig7_vessel(axs[2, 1], c)
+    length, v0 = sv["ship.L"], sv["ship.v0"]
     for ax in axs.flat:
         ax.grid(True, lw=0.4, color="0.85")
         ax.axvline(trials.T_THRUSTER, color="0.5", lw=0.8, ls="-.")
