@@ -49,12 +49,23 @@ def inside(a, b) -> bool:
     return a.x0 >= b.x0 - 0.5 and a.x1 <= b.x1 + 0.5 and a.y0 >= b.y0 - 0.5 and a.y1 <= b.y1 + 0.5
 
 
-def place(ax, text, candidates, obstacles, r):
+def spiral(x, y, step, rings=12, spokes=16):
+    """Positions around (x, y) on rings `step` apart (data units): a search for a free place."""
+    import math
+
+    return [(x + k * step * math.cos(2 * math.pi * j / spokes), y + k * step * math.sin(2 * math.pi * j / spokes))
+            for k in range(1, rings + 1) for j in range(spokes)]
+
+
+def place(ax, text, candidates, obstacles, r, step=None):
     """Moves `text` (a Text on `ax`) to the first of `candidates` ((x, y) or (x, y, ha) in data
     coordinates) where it lies inside the axes and overlaps none of `obstacles` (pixel boxes), and
-    adds its box to them. Where none fits it stays at the first candidate (the tests then fail and
-    name it). Returns the index of the candidate taken (-1: none fitted)."""
+    adds its box to them; with `step` (data units), where no candidate fits, the nearest free place
+    on rings around the first. Where none fits it stays at the first candidate (the tests then fail
+    and name it). Returns the index of the candidate taken (-1: none fitted)."""
     frame = ax.get_window_extent(r)
+    if step:
+        candidates = list(candidates) + spiral(*candidates[0][:2], step)
 
     def put(c):
         text.set_position(c[:2])

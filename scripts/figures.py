@@ -190,7 +190,7 @@ def _place_labels(ax, pending, markers, g, r):
     for text, candidates in pending:
         gid = text.get_gid()
         obstacles = [b for owner, b in fixed if not (gid and owner == gid)] + placed
-        fig_layout.place(ax, text, candidates, obstacles, r)
+        fig_layout.place(ax, text, candidates, obstacles, r, step=0.2)
         placed.append(obstacles[-1])
 
 
@@ -202,7 +202,7 @@ def draw_figure6(runs, sv: dict):
     length, beam = sv["ship.L"], sv["ship.B"]
     fig, axs = plt.subplots(1, len(chosen), figsize=(6.5 * len(chosen), 8.2), squeeze=False)
     geos = [_trim(_geometry(res, length)) for _, res in chosen]
-    lo_e = min(min(np.min(g["y"]), g["circle"][1] - g["circle"][2]) for g in geos) - 1.5
+    lo_e = min(min(np.min(g["y"]), g["circle"][1] - g["circle"][2]) for g in geos) - 2.0
     hi_e = max(max(np.max(g["y"]), g["circle"][1] + g["circle"][2]) for g in geos) + 1.0
     lo_n = min(np.min(g["x"]) for g in geos) - 0.8
     hi_n = max(max(np.max(g["x"]), g["circle"][0] + g["circle"][2]) for g in geos) + 1.0

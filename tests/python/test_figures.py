@@ -45,6 +45,17 @@ def test_fig6_labels_clear_of_each_other_the_arrows_and_the_circles_centre(main_
     assert fig_layout.clashes(fig, marked) == []
 
 
+def test_fig6_labels_clear_for_other_panels_too(fmu_path):
+    """`run-maneuver --ktr 0.05 0.25` draws those two: a circle of 8.4 L and one of 2.9 L, whose
+    labels do not fit where the main job's do."""
+    fmu = str(fmu_path)
+    sv = figures.start_values(fmpy.read_model_description(fmu))
+    runs = [(k, maneuver.run(fmu, k, stop_T=t)[0]) for k, t in ((0.05, 65.0), (0.25, 40.0))]
+    fig, drawn, marked = figures.draw_figure6(runs, sv)
+    assert drawn == [0.05, 0.25]
+    assert fig_layout.clashes(fig, marked) == []
+
+
 def test_fig7_every_panel_readable_with_its_unit(main_job):
     """Fig. 7 had M_D, M_G and I_G on top of each other in (a), the thruster's current without
     amperes in (c), and (d)/(e) scaled to the limits with the real 0.7 % dip and +-0.6 Hz flat and
