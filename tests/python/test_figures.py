@@ -1,22 +1,19 @@
-"""The main job's figures as drawn (scripts/figures.py): what a reader would see as a defect, read
+"""The main job's figures as drawn (electricship.figures): what a reader would see as a defect, read
 from the laid-out figure's artists (matplotlib's get_window_extent): a label over another label,
 over a dimension arrow it does not name or over a marked point (the D_C circle's centre), an axis
 without its unit, a curve too flat to read in its panel."""
 from __future__ import annotations
 
-import os
-import sys
-
 import numpy as np
 import pytest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import fig_layout  # noqa: E402
-import figures  # noqa: E402
-import maneuver  # noqa: E402
+import fmpy  # a missing fmpy is an error, never a silent skip
 
-import fmpy  # noqa: E402  (a missing fmpy is an error, never a silent skip)
+# imported at collection, from this checkout: a test that uploads the package to an in-process
+# Dask scheduler (test_andes_sweep) puts its zip first on sys.path, and a module imported only
+# after it may then come from another checkout's install
+from electricship import (bench_libcosim, fig_layout, figures, maneuver, run_trial, scenarios, standard_trials as st,
+                          suction_figures, sweep_maps, trial_plots)
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +58,6 @@ def test_fig7_every_panel_readable_with_its_unit(main_job):
     amperes in (c), and (d)/(e) scaled to the limits with the real 0.7 % dip and +-0.6 Hz flat and
     no zoom."""
     md, sv, _, res7 = main_job
-    import scenarios
 
     limits = scenarios.settings(md, {"plant.K_TR": figures.FIG7_KTR})
     fig = figures.draw_figure7(res7, sv, limits, figures.FIG7_KTR, 2)
@@ -90,8 +86,7 @@ def test_fig3_draws_the_papers_statement_not_the_test_suites_bounds():
     """Fig. 3 drew the test suite's bounds (0.25 / 0.44 / 0.60) as lines in a user's figure: it
     draws the paper's statement as the region it names (3 ... 5 kn; 30 ... 40 % side force, at most
     50 % moment) and the model's values at 3 / 4 / 5 kn against it. The curves here are made up
-    (a dip to 0.3 and 0.55): the check is of the drawing, the values are scripts/suction_figures.py's."""
-    import suction_figures
+    (a dip to 0.3 and 0.55): the check is of the drawing, the values are electricship.suction_figures'."""
     from matplotlib.patches import Rectangle
 
     v = np.linspace(0.0, 16.0, 321)
@@ -121,7 +116,6 @@ def test_fig3_draws_the_papers_statement_not_the_test_suites_bounds():
 @pytest.fixture(scope="module")
 def trials_run(fmu_path):
     """The example vessel's turning circle, 10/10 zig-zag and crash stop, as scripts/run-trial runs them."""
-    import run_trial
 
     md = fmpy.read_model_description(str(fmu_path))
     out = {}
@@ -135,8 +129,6 @@ def trials_run(fmu_path):
 def test_trial_tracks_tactical_diameter_at_180_deg_zigzag_strip_filled_with_overshoots(trials_run):
     """The tactical diameter was drawn at the start's latitude; the zig-zag as a 30 L strip in a
     +-17 L frame without its overshoots; legends over the data."""
-    import standard_trials as st
-    import trial_plots
 
     trial, res, md, length, ind = trials_run["turning"]
     fig = trial_plots.track_figure(trial, res, md, length, ind, None)
@@ -172,7 +164,6 @@ def test_trial_time_histories_limits_in_range_panels_not_empty_relays_beside_the
     """The crash stop's heading panel was empty (1e-16 deg), the reverse-power line outside the
     y-range, the generator's I> line over the motors' currents (read as a violation), legends over
     the data."""
-    import trial_plots
 
     for m in ("zigzag", "crash-stop"):
         trial, res, md, length, ind = trials_run[m]
@@ -200,7 +191,6 @@ def _sweep_frame(k_tr, alpha, u_use):
 def test_sweep_maps_say_red_only_where_a_red_limit_is_drawn_and_no_contours_over_six_points():
     """The sweep's map said 'class limit (red line)' with no red line (the grid stayed below the
     limit) and drew contours over 6 points."""
-    import sweep_maps
     from matplotlib.contour import ContourSet
     from matplotlib.patches import Rectangle
 
@@ -234,7 +224,6 @@ def test_bench_libcosim_plot_explains_itself():
     """out/bench_libcosim.png had three panels and no word on what they show: each panel is titled
     by its sweep and the figure carries a caption that reads each (the wall times here are made up:
     the check is of the drawing)."""
-    import bench_libcosim
 
     results = {"simulated time (s)": [(t, t * 7e-4, t * 5e-4) for t in (50.0, 100.0, 200.0, 389.4)],
                "solver.rtol (1)": [(r, 0.27, 0.2) for r in (1e-4, 1e-5, 1e-6, 1e-7)],
