@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{e0961fff-e0ab-8720-b5dc-d365e25af75f}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="35">
+<fmiModelDescription fmiVersion="2.0" modelName="ElectricShip" guid="{08745348-e844-8d56-acd7-d11fcc0cd687}" description="Transient modes of the propulsion complex with thrusters of an electric ship (Yarovenko et al.), solved with the Runge-Kutta-Merson method" version="0.1.0" license="MIT" generationTool="electric-ship write-model-description" variableNamingConvention="structured" numberOfEventIndicators="35">
   <ModelExchange modelIdentifier="ElectricShip" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ElectricShip" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -383,6 +383,9 @@
     <ScalarVariable name="bowThruster.P_loss" valueReference="1312" description="bowThruster: motor copper losses (the soft starter is lossless; P_in = P_shaft + P_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <ScalarVariable name="bowThruster.I" valueReference="1313" description="Bow thruster motor: rms line current (A), bowThruster.I_pu times the rated current of the motor as K_TR rates it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
+    </ScalarVariable>
     <ScalarVariable name="sternThruster.omega_pu" valueReference="1320" description="Stern thruster motor: speed, per unit of rated speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
@@ -421,6 +424,9 @@
     </ScalarVariable>
     <ScalarVariable name="sternThruster.P_loss" valueReference="1332" description="sternThruster: motor copper losses (the soft starter is lossless; P_in = P_shaft + P_loss)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <ScalarVariable name="sternThruster.I" valueReference="1333" description="Stern thruster motor: rms line current (A), sternThruster.I_pu times the rated current of the motor as K_TR rates it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A"/>
     </ScalarVariable>
     <ScalarVariable name="rudder.angle" valueReference="1400" description="Rudder angle (+ turns the bow to starboard)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
@@ -1725,79 +1731,79 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.genset.omega_D)" valueReference="20100" description="Time derivative of state.genset.omega_D" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="519" unit="1/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.genset.xi_D)" valueReference="20101" description="Time derivative of state.genset.xi_D" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="520" unit="1/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.genset.y_is)" valueReference="20102" description="Time derivative of state.genset.y_is" causality="local" variability="continuous" initial="calculated">
       <Real derivative="521" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.genset.Eq1)" valueReference="20103" description="Time derivative of state.genset.Eq1" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.genset.xi_D)" valueReference="20101" description="Time derivative of state.genset.xi_D" causality="local" variability="continuous" initial="calculated">
       <Real derivative="522" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.genset.E_fd)" valueReference="20104" description="Time derivative of state.genset.E_fd" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.genset.y_is)" valueReference="20102" description="Time derivative of state.genset.y_is" causality="local" variability="continuous" initial="calculated">
       <Real derivative="523" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.genset.x_avr)" valueReference="20105" description="Time derivative of state.genset.x_avr" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.genset.Eq1)" valueReference="20103" description="Time derivative of state.genset.Eq1" causality="local" variability="continuous" initial="calculated">
       <Real derivative="524" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.propulsion[1].alpha)" valueReference="20106" description="Time derivative of state.propulsion[1].alpha" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.genset.E_fd)" valueReference="20104" description="Time derivative of state.genset.E_fd" causality="local" variability="continuous" initial="calculated">
       <Real derivative="525" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.propulsion[2].alpha)" valueReference="20107" description="Time derivative of state.propulsion[2].alpha" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.genset.x_avr)" valueReference="20105" description="Time derivative of state.genset.x_avr" causality="local" variability="continuous" initial="calculated">
       <Real derivative="526" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.propulsion[1].omega_M)" valueReference="20108" description="Time derivative of state.propulsion[1].omega_M" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.propulsion[1].alpha)" valueReference="20106" description="Time derivative of state.propulsion[1].alpha" causality="local" variability="continuous" initial="calculated">
       <Real derivative="527" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.propulsion[2].omega_M)" valueReference="20109" description="Time derivative of state.propulsion[2].omega_M" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.propulsion[2].alpha)" valueReference="20107" description="Time derivative of state.propulsion[2].alpha" causality="local" variability="continuous" initial="calculated">
       <Real derivative="528" unit="1/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[1].omega_M)" valueReference="20108" description="Time derivative of state.propulsion[1].omega_M" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="529" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.propulsion[2].omega_M)" valueReference="20109" description="Time derivative of state.propulsion[2].omega_M" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="530" unit="1/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.propulsion[1].azimuth)" valueReference="20110" description="Time derivative of state.propulsion[1].azimuth" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="529" unit="rad/s"/>
+      <Real derivative="531" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.propulsion[2].azimuth)" valueReference="20111" description="Time derivative of state.propulsion[2].azimuth" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="530" unit="rad/s"/>
+      <Real derivative="532" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.bowThruster.gamma)" valueReference="20112" description="Time derivative of state.bowThruster.gamma" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="531" unit="1/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.sternThruster.gamma)" valueReference="20113" description="Time derivative of state.sternThruster.gamma" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="532" unit="1/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.bowThruster.pitch)" valueReference="20114" description="Time derivative of state.bowThruster.pitch" causality="local" variability="continuous" initial="calculated">
       <Real derivative="533" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.sternThruster.pitch)" valueReference="20115" description="Time derivative of state.sternThruster.pitch" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.sternThruster.gamma)" valueReference="20113" description="Time derivative of state.sternThruster.gamma" causality="local" variability="continuous" initial="calculated">
       <Real derivative="534" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.bowThruster.omega)" valueReference="20116" description="Time derivative of state.bowThruster.omega" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.bowThruster.pitch)" valueReference="20114" description="Time derivative of state.bowThruster.pitch" causality="local" variability="continuous" initial="calculated">
       <Real derivative="535" unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.sternThruster.omega)" valueReference="20117" description="Time derivative of state.sternThruster.omega" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.sternThruster.pitch)" valueReference="20115" description="Time derivative of state.sternThruster.pitch" causality="local" variability="continuous" initial="calculated">
       <Real derivative="536" unit="1/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.bowThruster.omega)" valueReference="20116" description="Time derivative of state.bowThruster.omega" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="537" unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.sternThruster.omega)" valueReference="20117" description="Time derivative of state.sternThruster.omega" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="538" unit="1/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.rudder.delta)" valueReference="20118" description="Time derivative of state.rudder.delta" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="537" unit="rad/s"/>
+      <Real derivative="539" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.ship.u)" valueReference="20119" description="Time derivative of state.ship.u" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="538" unit="m/s2"/>
+      <Real derivative="540" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.ship.v)" valueReference="20120" description="Time derivative of state.ship.v" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="539" unit="m/s2"/>
+      <Real derivative="541" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.ship.r)" valueReference="20121" description="Time derivative of state.ship.r" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="540" unit="rad/s2"/>
+      <Real derivative="542" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.ship.x)" valueReference="20122" description="Time derivative of state.ship.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="541" unit="m/s"/>
+      <Real derivative="543" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.ship.y)" valueReference="20123" description="Time derivative of state.ship.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="542" unit="m/s"/>
+      <Real derivative="544" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.ship.psi)" valueReference="20124" description="Time derivative of state.ship.psi" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="543" unit="rad/s"/>
+      <Real derivative="545" unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -1987,12 +1993,12 @@
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
-      <Unknown index="504"/>
-      <Unknown index="505"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="544"/>
-      <Unknown index="545"/>
       <Unknown index="546"/>
       <Unknown index="547"/>
       <Unknown index="548"/>
@@ -2016,6 +2022,8 @@
       <Unknown index="566"/>
       <Unknown index="567"/>
       <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -2203,10 +2211,10 @@
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
-      <Unknown index="212"/>
-      <Unknown index="393"/>
-      <Unknown index="466"/>
-      <Unknown index="467"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="214"/>
+      <Unknown index="395"/>
       <Unknown index="468"/>
       <Unknown index="469"/>
       <Unknown index="470"/>
@@ -2249,8 +2257,8 @@
       <Unknown index="507"/>
       <Unknown index="508"/>
       <Unknown index="509"/>
-      <Unknown index="519"/>
-      <Unknown index="520"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
       <Unknown index="521"/>
       <Unknown index="522"/>
       <Unknown index="523"/>
@@ -2299,6 +2307,8 @@
       <Unknown index="566"/>
       <Unknown index="567"/>
       <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -31,7 +31,7 @@ from electricship import venv_python  # noqa: E402
 if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
-from electricship import andes_grid  # noqa: E402
+from electricship import andes_grid, progress  # noqa: E402
 from electricship.fmu_instance import ShipFmu, default_fmu  # noqa: E402
 
 T_TRIP = 25.0
@@ -73,15 +73,20 @@ class Track:
 
 
 def run(fmu: str, scenario: str, h: float, k_tr: float, coupled: bool) -> dict:
+    """One run; on stderr a line when it starts and one every 10 s with the simulated time reached."""
     ship = ShipFmu(fmu, "ship")
+    at = {"t": 0.0, "stop": float("nan")}
+    what = f"andes-coupling: scenario {scenario}, {'ANDES' if coupled else 'internal sets'}"
     try:
-        return _run(ship, scenario, h, k_tr, coupled)
+        with progress.heartbeat(what, stream=sys.stderr, status=lambda: f"t = {at['t']:.1f} of {at['stop']:.1f} s"):
+            return _run(ship, scenario, h, k_tr, coupled, at)
     finally:
         ship.close()
 
 
-def _run(ship: ShipFmu, scenario: str, h: float, k_tr: float, coupled: bool) -> dict:
+def _run(ship: ShipFmu, scenario: str, h: float, k_tr: float, coupled: bool, at: dict) -> dict:
     ev, stop = events(scenario, ship, h)
+    at["stop"] = stop
     n = round(stop / h)
     values = {"plant.K_TR": k_tr}
     grid = None
@@ -114,6 +119,7 @@ def _run(ship: ShipFmu, scenario: str, h: float, k_tr: float, coupled: bool) -> 
             grid.step()
             grid_p_end = grid.ship_power()[0]
         ship.step(h)
+        at["t"] = ship.t
         p_end_prev = ship.get("grid.P")
     out = {n_: ship.get(n_) for n_ in EXTREMES}
     out.update(summary(tr, scenario, h))

@@ -20,8 +20,10 @@ Dask: a LocalCluster (--workers N, one thread each) unless --scheduler ADDRESS (
 --nthreads 1`); the FMU's bytes go to every worker through Dask (an UploadFile worker plugin), so
 the workers need no shared file system; each worker keeps one FMU instance and runs its points
 one after the other with fmi2Reset between them. Results:
-a Parquet table (one row per point), and with --plots contour maps (D_C and the electrical limits'
-use over the first two axes, one per value of the others) as PNGs; a progress bar on stderr.
+a Parquet table (one row per point), and with --plots maps (D_C and the electrical limits' use over
+the first two axes, one per value of the others; a grid of fewer than 4 values on an axis as its
+cells with their values, a finer one as contours; electricship.sweep_maps) as PNGs; a progress bar
+on stderr.
 
 Vessel (--vessel FILE, docs/vessel-file.md): every point runs the ship of the vessel file (its values
 first, the point's over them; default: the example vessel, the FMU's start values), and the file's
@@ -48,14 +50,13 @@ if __name__ == "__main__":
     venv_python.help_first(__doc__)
     venv_python.ensure()
 from electricship.fmu_instance import default_fmu  # noqa: E402
+from electricship.sweep_maps import contour_maps  # noqa: E402
 from electricship.sweep_runs import PSEUDO, run_point, run_shipped_point  # noqa: E402
 
 DEFAULT_AXES = {"plant.K_TR": [0.05, 0.10, 0.15, 0.20, 0.25], "alpha": [0.2, 0.3, 0.4, 0.5, 0.6],
                 "n_online": [1, 2]}
 # class limits (quality.U_dip_limit, quality.U_rise_limit, quality.f_dev_limit)
 U_DIP_LIMIT, U_RISE_LIMIT, F_DEV_LIMIT = 0.15, 0.20, 0.10
-AXIS_LABELS = {"plant.K_TR": "K_TR (1)", "alpha": "telegraph alpha (pu of rated converter frequency)",
-               "n_online": "sets online"}
 
 
 def limit_use(df):
@@ -148,12 +149,18 @@ def dask_client(workers: int, scheduler: str | None, fmu: str):
     from distributed.diagnostics.plugin import UploadFile
 
     t_up = time.perf_counter()
-    cluster = None
+    cluster = scratch = None
     if scheduler:
         client = Client(scheduler)
     else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40)
+        # the workers' directories (dask-scratch-space: the shipped FMU, its unpacked copy) in
+        # a temporary folder of this run, removed with it
+        import dask
+
+        scratch = tempfile.TemporaryDirectory(prefix="electricship_sweep_")
+        with dask.config.set({"temporary-directory": scratch.name}):
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=40, local_directory=scratch.name)
         client = Client(cluster)
     plugin = None
     try:
@@ -175,6 +182,8 @@ def dask_client(workers: int, scheduler: str | None, fmu: str):
         client.close()
         if cluster is not None:
             cluster.close()
+        if scratch is not None:
+            scratch.cleanup()
 
 
 def run_on(client, shipped: str, points: list[dict], vessel: dict | None = None) -> tuple[list[dict], float]:
@@ -198,48 +207,6 @@ def run_dask(fmu: str, points: list[dict], workers: int = 2, scheduler: str | No
              vessel: dict | None = None) -> tuple[list[dict], float]:
     with dask_client(workers, scheduler, fmu) as (client, shipped):
         return run_on(client, shipped, points, vessel)
-
-
-def contour_maps(df, axes: dict, out: str, prefix: str = "sweep") -> list[str]:
-    """D_C and the margins over the first two axes, one figure per combination of the others."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    names = list(axes)
-    if len(names) < 2 or len(axes[names[0]]) < 2 or len(axes[names[1]]) < 2:
-        return []
-    xa, ya, rest = names[0], names[1], names[2:]
-    paths = []
-    for combo in itertools.product(*(axes[n] for n in rest)):
-        sub = df
-        for n, v in zip(rest, combo):
-            sub = sub[sub[n] == v]
-        piv = {c: sub.pivot_table(index=ya, columns=xa, values=c) for c in ("D_C_L", "U_limit_use", "f_limit_use")}
-        fig, axs = plt.subplots(1, 3, figsize=(15, 4.5))
-        specs = (("D_C_L", "D_C / L (ship lengths)", None),
-                 ("U_limit_use", "voltage: max(dip/0.15, rise/0.20) (1)", 1.0),
-                 ("f_limit_use", "frequency: |Δf|/f_r / 0.10 (1)", 1.0))
-        for ax, (col, label, limit) in zip(axs, specs):
-            p = piv[col]
-            x, y = np.meshgrid(p.columns.values, p.index.values)
-            cs = ax.contourf(x, y, p.values, levels=12)
-            fig.colorbar(cs, ax=ax, label=label)
-            if limit is not None and np.nanmax(p.values) >= limit >= np.nanmin(p.values):
-                ax.contour(x, y, p.values, levels=[limit], colors="red", linewidths=2)
-            ax.set_xlabel(AXIS_LABELS.get(xa, xa))
-            ax.set_ylabel(AXIS_LABELS.get(ya, ya))
-            ax.set_title(label + ("\nclass limit = 1 (red line)" if limit is not None else ""), fontsize=10)
-        tag = "_".join(f"{n}={v}" for n, v in zip(rest, combo)) or "all"
-        fig.suptitle(f"paper's maneuver: D_C and electrical margins ({tag})")
-        fig.tight_layout()
-        path = os.path.join(out, f"{prefix}_{tag}.png")
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        paths.append(path)
-    return paths
 
 
 def load_vessel(path: str | None, fmu: str) -> tuple[dict | None, str]:
@@ -266,7 +233,7 @@ def main(argv=None) -> int:
     ap.add_argument("--serial", action="store_true", help="run in this process, no Dask")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "sweep"),
                     help="directory of sweep.parquet and the maps (default out/sweep)")
-    ap.add_argument("--plots", action="store_true", help="write the contour maps as PNGs")
+    ap.add_argument("--plots", action="store_true", help="write the maps (cells or contours) as PNGs")
     ap.add_argument("--fmu", default=default_fmu(), help="the FMU (default target/fmu/ElectricShip.fmu or $ELECTRIC_SHIP_FMU)")
     ap.add_argument("--vessel", metavar="FILE", help="a vessel file (.ssv, docs/vessel-file.md): the ship every point runs "
                     "(default: the example vessel); its stem names the outputs")
@@ -300,7 +267,7 @@ def main(argv=None) -> int:
         print(f"{len(bad)} run(s) refused: {bad['error'].iloc[0]}")
     if args.plots:
         for p in contour_maps(df, axes, args.out, prefix):
-            print(f"contour map -> {p}")
+            print(f"map -> {p}")
     return 0
 
 
