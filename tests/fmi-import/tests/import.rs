@@ -104,7 +104,12 @@ fn model_description_through_rust_fmi() {
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.model_name, "ElectricShip");
     assert_eq!(md.variable_naming_convention.as_deref(), Some("structured"));
-    assert!(md.model_exchange.is_none());
+    // Model Exchange in the same FMU (docs/fmi-reference.md): the 25 continuous states of
+    // docs/model.md section 2.1 as Derivatives, and the plant's event functions
+    let me = md.model_exchange.as_ref().expect("a ModelExchange element");
+    assert_eq!(me.model_identifier, "ElectricShip");
+    assert_eq!(md.num_states(), 25);
+    assert!(md.num_event_indicators() > 0);
     let cs = md.co_simulation.as_ref().expect("a CoSimulation element");
     assert_eq!(cs.model_identifier, "ElectricShip");
     assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
