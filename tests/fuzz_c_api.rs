@@ -25,27 +25,9 @@ use electric_ship::fmi::types::*;
 use electric_ship::fmi::variables::{Causality, Kind, VARIABLES};
 use electric_ship::fmi::*;
 
-/// SplitMix64: a small, seeded generator.
-struct Rng(u64);
+mod common;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        ((self.next() >> 11) as f64 / (1u64 << 53) as f64) < p
-    }
-    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[self.below(xs.len())]
-    }
-}
+use common::fuzz::{add_tally, assert_reached, case_seed, cases_and_seed, count_status, hostile, junk_address, CaseGuard, Rng, Tally};
 
 /// The states of the model (FMI 2.0.4 §4.2.4; the asynchronous ones never occur).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -150,11 +132,7 @@ struct World {
     inputs: Vec<u32>,
     calls: u64,
     /// Calls by function and status.
-    tally: std::collections::BTreeMap<(String, fmi2Status), u64>,
-}
-
-fn hostile(rng: &mut Rng) -> f64 {
-    rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, 0.0, -1.0, 1.0, 0.3, 5e-324, 1e6])
+    tally: Tally,
 }
 
 impl World {
@@ -219,8 +197,7 @@ impl World {
             return (h.handle, !h.freed && h.owner == i);
         }
         if r < 8 {
-            let junk = [0xdead_beef_usize, 8, usize::MAX, 0x10_0000 | 0b110];
-            return (self.rng.pick(&junk) as fmi2FMUstate, false);
+            return (junk_address(&mut self.rng) as fmi2FMUstate, false);
         }
         (null_mut(), false)
     }
@@ -240,9 +217,7 @@ impl World {
         let before = self.insts[i].s;
         let st = self.call(i, f);
         self.calls += 1;
-        *self.tally.entry((format!("{f:?}"), st)).or_default() += 1;
-        assert!((0..=4).contains(&st), "{f:?}: status {st} is not an fmi2Status");
-        assert_ne!(st, 4, "{f:?} returned fmi2Fatal");
+        count_status(&mut self.tally, "fmi2", &format!("{f:?}"), st);
         if !legal(f, before) {
             assert_eq!(st, ERROR, "{f:?} in state {before:?} must be refused");
             self.insts[i].s = S::Error;
@@ -516,26 +491,14 @@ impl World {
     }
 }
 
-/// Names the seed and case of a failure.
-struct CaseGuard(u64, u64);
-
-impl Drop for CaseGuard {
-    fn drop(&mut self) {
-        if std::thread::panicking() {
-            eprintln!("fuzz: failed in case {} of seed {} (rerun: FUZZ_SEED={} FUZZ_CASES={})", self.1, self.0, self.0, self.1 + 1);
-        }
-    }
-}
-
 #[test]
 fn random_call_sequences_follow_the_state_machine() {
-    let cases: u64 = std::env::var("FUZZ_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(500);
-    let seed: u64 = std::env::var("FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    let (cases, seed) = cases_and_seed(500);
     let mut calls = 0;
-    let mut tally: std::collections::BTreeMap<(String, fmi2Status), u64> = Default::default();
+    let mut tally = Tally::new();
     for case in 0..cases {
-        let _guard = CaseGuard(seed, case);
-        let mut w = World::new(seed.wrapping_mul(1_000_003).wrapping_add(case));
+        let _guard = CaseGuard { label: "fuzz", seed, case };
+        let mut w = World::new(case_seed(seed, case));
         let n_inst = 1 + w.rng.below(3);
         for _ in 0..n_inst {
             w.instantiate();
@@ -554,19 +517,17 @@ fn random_call_sequences_follow_the_state_machine() {
         }
         // Sometimes leave states unfreed: fmi2FreeInstance frees them.
         calls += w.calls;
-        for (k, n) in &w.tally {
-            *tally.entry(k.clone()).or_default() += n;
-        }
+        add_tally(&mut tally, &w.tally);
         w.free_all();
     }
     eprintln!("fuzz: calls by (function, status): {tally:?}");
     // The sequences reached what they are meant to test (with the default cases or more).
     if cases >= 200 {
-        for (f, st) in [("DoStep", OK), ("DoStep", DISCARD), ("DoStep", ERROR), ("SetState", OK), ("SetState", ERROR),
-            ("Deserialize", OK), ("Deserialize", ERROR), ("FreeState", OK), ("Serialize", OK), ("SetDebugLogging", WARNING)]
-        {
-            assert!(tally.get(&(f.to_string(), st)).copied().unwrap_or(0) > 0, "no {f} with status {st}: {tally:?}");
-        }
+        assert_reached(
+            &tally,
+            &[("DoStep", OK), ("DoStep", DISCARD), ("DoStep", ERROR), ("SetState", OK), ("SetState", ERROR),
+            ("Deserialize", OK), ("Deserialize", ERROR), ("FreeState", OK), ("Serialize", OK), ("SetDebugLogging", WARNING)],
+        );
     }
     assert_eq!(electric_ship::fmi::registry::live_counts(), (0, 0), "instances or states left after the frees");
     eprintln!("fuzz: {cases} cases, {calls} calls, seed {seed}: all statuses legal");

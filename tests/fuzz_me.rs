@@ -20,23 +20,9 @@ use electric_ship::fmi::types::*;
 use electric_ship::fmi::*;
 use electric_ship::model::N_STATES;
 
-struct Rng(u64);
+mod common;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        ((self.next() >> 11) as f64 / (1u64 << 53) as f64) < p
-    }
-}
+use common::fuzz::{case_seed, cases_and_seed, Rng};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum S {
@@ -175,11 +161,10 @@ fn run_case(seed: u64, ok_calls: &mut [u32; 16]) {
 
 #[test]
 fn random_model_exchange_call_sequences_follow_the_state_machine() {
-    let cases: u64 = std::env::var("FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
-    let seed: u64 = std::env::var("FUZZ_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
+    let (cases, seed) = cases_and_seed(300);
     let mut ok_calls = [0u32; 16];
     for k in 0..cases {
-        run_case(seed.wrapping_mul(1_000_003).wrapping_add(k), &mut ok_calls);
+        run_case(case_seed(seed, k), &mut ok_calls);
     }
     println!("fmi2OK per call (0 setup … 15 set FMU state): {ok_calls:?}");
     // every Model Exchange call was made where it succeeds, not only refused
