@@ -23,69 +23,25 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use electric_ship::fmi::guid;
-use electric_ship::fmi::variables::find_by_name;
+
+mod common;
+
+use common::c_host::{assert_clean, build_c, memcheck};
 
 /// The FMU's binary, unpacked into `dir`.
 fn library(dir: &Path) -> PathBuf {
-    let fmu = std::env::var_os("ELECTRIC_SHIP_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/ElectricShip.fmu"));
-    assert!(fmu.exists(), "{} missing: build it with scripts/build-fmu", fmu.display());
-    let out = Command::new("unzip")
-        .arg("-p")
-        .arg(&fmu)
-        .arg("binaries/linux64/ElectricShip.so")
-        .output()
-        .expect("unzip not found (scripts/setup installs it)");
-    assert!(out.status.success() && !out.stdout.is_empty(), "no binaries/linux64/ElectricShip.so in {}", fmu.display());
-    let lib = dir.join("ElectricShip.so");
-    std::fs::write(&lib, &out.stdout).expect("write the unpacked library");
-    lib
+    common::c_host::library(dir, "ELECTRIC_SHIP_FMU", "target/fmu/ElectricShip.fmu", "binaries/linux64/ElectricShip.so")
 }
 
-/// Compiles the host into `dir`; returns its path.
-fn build_host(dir: &Path) -> PathBuf {
-    build_c(dir, "host")
-}
-
-/// Compiles tests/c-host/`name`.c into `dir`, with the value references it uses; returns its
-/// path.
-fn build_c(dir: &Path, name: &str) -> PathBuf {
-    let exe = dir.join(name);
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/c-host/{name}.c"));
-    let vr = |n: &str| find_by_name(n).unwrap_or_else(|| panic!("no variable {n}")).vr.to_string();
-    let status = Command::new("cc")
-        .args(["-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O1", "-g", "-Wall", "-Wextra", "-Werror"])
-        .arg(format!("-DALPHA1_VR={}", vr("propulsion[1].alpha_set")))
-        .arg(format!("-DALPHA2_VR={}", vr("propulsion[2].alpha_set")))
-        .arg(format!("-DMAX_STEPS_VR={}", vr("solver.max_steps")))
-        .arg(format!("-DOUTPUT_VR={}", vr("ship.u")))
-        .arg(format!("-DBOOL_VR={}", vr("maneuver.start")))
-        .arg(format!("-DEFFECTIVE_VR={}", vr("effective.hull.C11")))
-        .arg("-o")
-        .arg(&exe)
-        .arg(&src)
-        .arg("-ldl")
-        .status()
-        .expect("cc not found: a C compiler is needed for this test");
-    assert!(status.success(), "cc failed on {}", src.display());
-    exe
-}
-
-/// `host lib GUID runs` under valgrind memcheck, leaks of the `kinds` shown and counted as
-/// errors (exit code 99).
-fn memcheck(host: &Path, lib: &Path, runs: &str, kinds: &str) -> std::process::Output {
-    Command::new("valgrind")
-        .args(["--tool=memcheck", "--leak-check=full", "--error-exitcode=99"])
-        .arg(format!("--show-leak-kinds={kinds}"))
-        .arg(format!("--errors-for-leak-kinds={kinds}"))
-        .arg(host)
-        .arg(lib)
-        .arg(guid())
-        .arg(runs)
-        .output()
-        .expect("valgrind not found: scripts/setup installs the Debian package valgrind")
-}
+/// The value references the hosts of tests/c-host/ are compiled with.
+const VRS: &[(&str, &str)] = &[
+    ("ALPHA1_VR", "propulsion[1].alpha_set"),
+    ("ALPHA2_VR", "propulsion[2].alpha_set"),
+    ("MAX_STEPS_VR", "solver.max_steps"),
+    ("OUTPUT_VR", "ship.u"),
+    ("BOOL_VR", "maneuver.start"),
+    ("EFFECTIVE_VR", "effective.hull.C11"),
+];
 
 #[test]
 #[ignore = "needs the built FMU: scripts/test runs it after scripts/build-fmu"]
@@ -93,7 +49,7 @@ fn c_host_life_cycles_and_misuse_are_clean_under_valgrind() {
     let dir = std::env::temp_dir().join(format!("electric-ship-c-host-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temporary directory");
     let lib = library(&dir);
-    let host = build_host(&dir);
+    let host = build_c(&dir, "host", VRS);
     // First without valgrind: every status as expected.
     let out = Command::new(&host).arg(&lib).arg(guid()).output().expect("run the host");
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -103,15 +59,7 @@ fn c_host_life_cycles_and_misuse_are_clean_under_valgrind() {
     let report = String::from_utf8_lossy(&out.stderr).into_owned() + &String::from_utf8_lossy(&valgrind.stderr);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(valgrind.status.success(), "valgrind found errors or leaks:\n{report}");
-    assert!(report.contains("ERROR SUMMARY: 0 errors"), "{report}");
-    // Either no leak summary at all ("All heap blocks were freed") or zero definitely and
-    // indirectly lost bytes.
-    if report.contains("LEAK SUMMARY") {
-        assert!(report.contains("definitely lost: 0 bytes in 0 blocks"), "{report}");
-        assert!(report.contains("indirectly lost: 0 bytes in 0 blocks"), "{report}");
-    } else {
-        assert!(report.contains("All heap blocks were freed"), "{report}");
-    }
+    assert_clean(&report, &["definitely", "indirectly"]);
     let summary: Vec<&str> = report.lines().filter(|l| l.contains("lost:") || l.contains("ERROR SUMMARY")).collect();
     eprintln!("valgrind: {}", summary.join(" | "));
 }
@@ -122,19 +70,13 @@ fn load_and_unload_five_times_loses_no_memory_under_valgrind() {
     let dir = std::env::temp_dir().join(format!("electric-ship-c-reload-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temporary directory");
     let lib = library(&dir);
-    let host = build_c(&dir, "reload");
+    let host = build_c(&dir, "reload", VRS);
     let valgrind = memcheck(&host, &lib, "5", "definite,possible");
     let report = String::from_utf8_lossy(&valgrind.stdout).into_owned() + &String::from_utf8_lossy(&valgrind.stderr);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(report.contains("reload: 5 loads and unloads, 0 failures"), "{report}");
     assert!(valgrind.status.success(), "valgrind found errors or leaks:\n{report}");
-    assert!(report.contains("ERROR SUMMARY: 0 errors"), "{report}");
-    if report.contains("LEAK SUMMARY") {
-        assert!(report.contains("definitely lost: 0 bytes in 0 blocks"), "{report}");
-        assert!(report.contains("possibly lost: 0 bytes in 0 blocks"), "{report}");
-    } else {
-        assert!(report.contains("All heap blocks were freed"), "{report}");
-    }
+    assert_clean(&report, &["definitely", "possibly"]);
     let summary: Vec<&str> = report.lines().filter(|l| l.contains("lost:") || l.contains("ERROR SUMMARY")).collect();
     eprintln!("valgrind, 5 loads: {}", summary.join(" | "));
 }

@@ -12,65 +12,37 @@
 //! (`ELECTRIC_SHIP_FMU3`, default target/fmu/ElectricShip-fmi3.fmu).
 #![cfg(all(target_os = "linux", target_arch = "x86_64"))]
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use electric_ship::fmi::guid;
-use electric_ship::fmi::variables::find_by_name;
+
+mod common;
+
+use common::c_host::{assert_clean, build_c, library, memcheck};
 
 #[test]
 #[ignore = "needs the built FMU: scripts/build-fmu first"]
 fn c_host_of_the_fmi3_interface_is_clean_under_valgrind() {
     let dir = std::env::temp_dir().join(format!("electric-ship-c-host-fmi3-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temporary directory");
-    let fmu = std::env::var_os("ELECTRIC_SHIP_FMU3")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/ElectricShip-fmi3.fmu"));
-    let so = Command::new("unzip").arg("-p").arg(&fmu).arg("binaries/x86_64-linux/ElectricShip.so").output().expect("unzip");
-    assert!(so.status.success() && !so.stdout.is_empty(), "no binaries/x86_64-linux/ElectricShip.so in {}", fmu.display());
-    let lib = dir.join("ElectricShip.so");
-    std::fs::write(&lib, &so.stdout).expect("write the library");
-
-    let exe = dir.join("host_fmi3");
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c-host/host_fmi3.c");
-    let vr = |n: &str| find_by_name(n).unwrap_or_else(|| panic!("no variable {n}")).vr.to_string();
-    let status = Command::new("cc")
-        .args(["-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O1", "-g", "-Wall", "-Wextra", "-Werror"])
-        .arg(format!("-DALPHA1_VR={}", vr("propulsion[1].alpha_set")))
-        .arg(format!("-DALPHA2_VR={}", vr("propulsion[2].alpha_set")))
-        .arg(format!("-DMAX_STEPS_VR={}", vr("solver.max_steps")))
-        .arg(format!("-DOUTPUT_VR={}", vr("ship.u")))
-        .arg(format!("-DBOOL_VR={}", vr("genset[1].trip_cmd")))
-        .arg("-o")
-        .arg(&exe)
-        .arg(&src)
-        .arg("-ldl")
-        .status()
-        .expect("cc not found: a C compiler is needed for this test");
-    assert!(status.success(), "cc failed on {}", src.display());
+    let lib = library(&dir, "ELECTRIC_SHIP_FMU3", "target/fmu/ElectricShip-fmi3.fmu", "binaries/x86_64-linux/ElectricShip.so");
+    let vrs = [
+        ("ALPHA1_VR", "propulsion[1].alpha_set"),
+        ("ALPHA2_VR", "propulsion[2].alpha_set"),
+        ("MAX_STEPS_VR", "solver.max_steps"),
+        ("OUTPUT_VR", "ship.u"),
+        ("BOOL_VR", "genset[1].trip_cmd"),
+    ];
+    let exe = build_c(&dir, "host_fmi3", &vrs);
 
     let plain = Command::new(&exe).arg(&lib).arg(guid()).output().expect("run the host");
     assert!(plain.status.success(), "host failed:\n{}", String::from_utf8_lossy(&plain.stderr));
-    let valgrind = Command::new("valgrind")
-        .args(["--tool=memcheck", "--leak-check=full", "--error-exitcode=99"])
-        .args(["--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect"])
-        .arg(&exe)
-        .arg(&lib)
-        .arg(guid())
-        .arg("3")
-        .output()
-        .expect("valgrind not found: scripts/setup installs the Debian package valgrind");
+    let valgrind = memcheck(&exe, &lib, "3", "definite,indirect");
     let report = String::from_utf8_lossy(&valgrind.stderr).into_owned();
     let _ = std::fs::remove_dir_all(&dir);
     assert!(valgrind.status.success(), "valgrind found errors or leaks, or the host failed:\n{report}");
-    assert!(report.contains("ERROR SUMMARY: 0 errors"), "{report}");
     assert!(report.contains("host_fmi3: 3 run(s)") && report.contains("0 failure(s)"), "{report}");
-    if report.contains("LEAK SUMMARY") {
-        assert!(report.contains("definitely lost: 0 bytes in 0 blocks"), "{report}");
-        assert!(report.contains("indirectly lost: 0 bytes in 0 blocks"), "{report}");
-    } else {
-        assert!(report.contains("All heap blocks were freed"), "{report}");
-    }
+    assert_clean(&report, &["definitely", "indirectly"]);
     let summary: Vec<&str> = report.lines().filter(|l| l.contains("lost:") || l.contains("ERROR SUMMARY") || l.contains("host_fmi3:")).collect();
     eprintln!("valgrind: {}", summary.join(" | "));
 }

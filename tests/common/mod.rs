@@ -16,6 +16,7 @@ use electric_ship::fmi::types::*;
 use electric_ship::fmi::variables::find_by_name;
 use electric_ship::fmi::*;
 
+pub mod c_host;
 pub mod fuzz;
 
 // ------------------------------------------------------------------------------------
