@@ -298,11 +298,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// freed or junk handle is a no-op (nothing can be returned or logged for it).
 #[no_mangle]
 pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    free_instance(c, "fmi2FreeInstance");
+}
+
+/// The body of `fmi2FreeInstance` and `fmi3FreeInstance` (`function` names it in the log
+/// line): frees the instance and every FMU state it still holds; a null, freed or junk
+/// handle is a no-op.
+pub(crate) fn free_instance(c: fmi2Component, function: &str) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let Some(shared) = registry::remove(c) else { return };
         if let Ok(inst) = registry::try_lock(&shared) {
             let n = inst.states.len();
-            inst.log_event(&format!("fmi2FreeInstance: instance and its {n} unfreed FMU state(s) freed"));
+            inst.log_event(&format!("{function}: instance and its {n} unfreed FMU state(s) freed"));
         }
         // dropped here, or when a call still running on another thread returns
         drop(shared);

@@ -30,7 +30,7 @@ use std::path::PathBuf;
 
 use libc::{c_char, size_t};
 
-use crate::fmi::export::{c_str, in_slice, panic_message};
+use crate::fmi::export::{c_str, free_instance, in_slice, panic_message};
 use crate::fmi::guid;
 use crate::fmi::logging::{log_raw_fmi3, Fmi3LogMessage, LogCategory, Logger};
 use crate::fmi::registry;
@@ -273,14 +273,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 /// freed or junk handle is a no-op.
 #[no_mangle]
 pub extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        let Some(shared) = registry::remove(instance) else { return };
-        if let Ok(inst) = registry::try_lock(&shared) {
-            let n = inst.states.len();
-            inst.log_event(&format!("fmi3FreeInstance: instance and its {n} unfreed FMU state(s) freed"));
-        }
-        drop(shared);
-    }));
+    free_instance(instance, "fmi3FreeInstance");
 }
 
 // ------------------------------------------------------------------------------------------
