@@ -186,29 +186,40 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        with_instance(c, Function::SetDebugLogging, |inst| {
-            let cats = in_slice(categories, nCategories, "categories[]")?;
-            let mut names = Vec::with_capacity(cats.len());
-            for (i, p) in cats.iter().enumerate() {
-                names.push(c_str(*p, &format!("categories[{i}]"))?);
-            }
-            let unknown = inst.logger.set_debug_logging(loggingOn != FMI2_FALSE, &names);
-            if unknown.is_empty() {
-                return Ok(Status::Ok);
-            }
-            inst.logger.log(
-                Status::Warning,
-                LogCategory::StatusWarning,
-                &format!(
-                    "fmi2SetDebugLogging: category {} not declared by this FMU, ignored (declared: {}); the others are set",
-                    unknown.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", "),
-                    Logger::declared_names()
-                ),
-            );
-            Ok(Status::Warning)
-        })
+    with_instance(c, Function::SetDebugLogging, |inst| unsafe {
+        set_debug_logging(inst, "fmi2SetDebugLogging", loggingOn != FMI2_FALSE, nCategories, categories)
+    })
+}
+
+/// The body of `fmi2SetDebugLogging` and `fmi3SetDebugLogging` (`function` names it in the
+/// warning): sets the categories of `categories[0..n]`; a name this FMU does not declare is
+/// ignored with a warning, the others are set.
+pub(crate) unsafe fn set_debug_logging(
+    inst: &mut Instance,
+    function: &str,
+    logging_on: bool,
+    n: size_t,
+    categories: *const *const c_char,
+) -> FmiResult {
+    let cats = unsafe { in_slice(categories, n, "categories[]")? };
+    let mut names = Vec::with_capacity(cats.len());
+    for (i, p) in cats.iter().enumerate() {
+        names.push(unsafe { c_str(*p, &format!("categories[{i}]"))? });
     }
+    let unknown = inst.logger.set_debug_logging(logging_on, &names);
+    if unknown.is_empty() {
+        return Ok(Status::Ok);
+    }
+    inst.logger.log(
+        Status::Warning,
+        LogCategory::StatusWarning,
+        &format!(
+            "{function}: category {} not declared by this FMU, ignored (declared: {}); the others are set",
+            unknown.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", "),
+            Logger::declared_names()
+        ),
+    );
+    Ok(Status::Warning)
 }
 
 /// `fmi2Instantiate`: checks the instance name, the GUID and the interface type; accepts a

@@ -30,7 +30,7 @@ use std::path::PathBuf;
 
 use libc::{c_char, size_t};
 
-use crate::fmi::export::{c_str, free_instance, in_slice, panic_message};
+use crate::fmi::export::{c_str, free_instance, panic_message, set_debug_logging};
 use crate::fmi::guid;
 use crate::fmi::logging::{log_raw_fmi3, Fmi3LogMessage, LogCategory, Logger};
 use crate::fmi::registry;
@@ -113,29 +113,9 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    unsafe {
-        with_instance(instance, state::SET_DEBUG_LOGGING, |inst| {
-            let cats = in_slice(categories, nCategories, "categories[]")?;
-            let mut names = Vec::with_capacity(cats.len());
-            for (i, p) in cats.iter().enumerate() {
-                names.push(c_str(*p, &format!("categories[{i}]"))?);
-            }
-            let unknown = inst.logger.set_debug_logging(loggingOn != FMI3_FALSE, &names);
-            if unknown.is_empty() {
-                return Ok(Status::Ok);
-            }
-            inst.logger.log(
-                Status::Warning,
-                LogCategory::StatusWarning,
-                &format!(
-                    "fmi3SetDebugLogging: category {} not declared by this FMU, ignored (declared: {}); the others are set",
-                    unknown.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", "),
-                    Logger::declared_names()
-                ),
-            );
-            Ok(Status::Warning)
-        })
-    }
+    with_instance(instance, state::SET_DEBUG_LOGGING, |inst| unsafe {
+        set_debug_logging(inst, "fmi3SetDebugLogging", loggingOn != FMI3_FALSE, nCategories, categories)
+    })
 }
 
 // ------------------------------------------------------------------------------------------
