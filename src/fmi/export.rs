@@ -186,29 +186,40 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        with_instance(c, Function::SetDebugLogging, |inst| {
-            let cats = in_slice(categories, nCategories, "categories[]")?;
-            let mut names = Vec::with_capacity(cats.len());
-            for (i, p) in cats.iter().enumerate() {
-                names.push(c_str(*p, &format!("categories[{i}]"))?);
-            }
-            let unknown = inst.logger.set_debug_logging(loggingOn != FMI2_FALSE, &names);
-            if unknown.is_empty() {
-                return Ok(Status::Ok);
-            }
-            inst.logger.log(
-                Status::Warning,
-                LogCategory::StatusWarning,
-                &format!(
-                    "fmi2SetDebugLogging: category {} not declared by this FMU, ignored (declared: {}); the others are set",
-                    unknown.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", "),
-                    Logger::declared_names()
-                ),
-            );
-            Ok(Status::Warning)
-        })
+    with_instance(c, Function::SetDebugLogging, |inst| unsafe {
+        set_debug_logging(inst, "fmi2SetDebugLogging", loggingOn != FMI2_FALSE, nCategories, categories)
+    })
+}
+
+/// The body of `fmi2SetDebugLogging` and `fmi3SetDebugLogging` (`function` names it in the
+/// warning): sets the categories of `categories[0..n]`; a name this FMU does not declare is
+/// ignored with a warning, the others are set.
+pub(crate) unsafe fn set_debug_logging(
+    inst: &mut Instance,
+    function: &str,
+    logging_on: bool,
+    n: size_t,
+    categories: *const *const c_char,
+) -> FmiResult {
+    let cats = unsafe { in_slice(categories, n, "categories[]")? };
+    let mut names = Vec::with_capacity(cats.len());
+    for (i, p) in cats.iter().enumerate() {
+        names.push(unsafe { c_str(*p, &format!("categories[{i}]"))? });
     }
+    let unknown = inst.logger.set_debug_logging(logging_on, &names);
+    if unknown.is_empty() {
+        return Ok(Status::Ok);
+    }
+    inst.logger.log(
+        Status::Warning,
+        LogCategory::StatusWarning,
+        &format!(
+            "{function}: category {} not declared by this FMU, ignored (declared: {}); the others are set",
+            unknown.iter().map(|n| format!("\"{n}\"")).collect::<Vec<_>>().join(", "),
+            Logger::declared_names()
+        ),
+    );
+    Ok(Status::Warning)
 }
 
 /// `fmi2Instantiate`: checks the instance name, the GUID and the interface type; accepts a
@@ -298,11 +309,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// freed or junk handle is a no-op (nothing can be returned or logged for it).
 #[no_mangle]
 pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    free_instance(c, "fmi2FreeInstance");
+}
+
+/// The body of `fmi2FreeInstance` and `fmi3FreeInstance` (`function` names it in the log
+/// line): frees the instance and every FMU state it still holds; a null, freed or junk
+/// handle is a no-op.
+pub(crate) fn free_instance(c: fmi2Component, function: &str) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         let Some(shared) = registry::remove(c) else { return };
         if let Ok(inst) = registry::try_lock(&shared) {
             let n = inst.states.len();
-            inst.log_event(&format!("fmi2FreeInstance: instance and its {n} unfreed FMU state(s) freed"));
+            inst.log_event(&format!("{function}: instance and its {n} unfreed FMU state(s) freed"));
         }
         // dropped here, or when a call still running on another thread returns
         drop(shared);
