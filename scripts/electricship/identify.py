@@ -70,8 +70,10 @@ def parser() -> argparse.ArgumentParser:
                                  epilog=__doc__.split("\n\n", 2)[2], formatter_class=argparse.RawDescriptionHelpFormatter,
                                  usage=__doc__.split("\n\n")[1][len("Usage: "):].replace("scripts/identify ", "%(prog)s ", 1))
     ap.add_argument("files", nargs="*", help="recorded maneuvers to fit (CSV, docs/mmg.md section 8)")
-    ap.add_argument("--vessel", choices=tuple(im.VESSELS), default="kvlcc2",
-                    help="vessel.preset the runs start from (example = 0, kvlcc2 = 1, dp = 2; default kvlcc2)")
+    ap.add_argument("--vessel", default="kvlcc2", metavar="V",
+                    help="the ship the runs start from: a vessel.preset by name (example = 0, kvlcc2 = 1, dp = 2) "
+                         "or a vessel file (.ssv, docs/vessel-file.md; a relative path from the repository root "
+                         "when run as scripts/identify); default kvlcc2")
     ap.add_argument("--free", default=None,
                     help="comma-separated parameters to fit (default: MMG hull mmg.Y_v,mmg.Y_r,mmg.N_v,mmg.N_r,"
                          "mmg.Y_vvv,mmg.N_vvr; paper hull hull.C22,hull.C23,hull.C62,hull.C66)")
@@ -141,8 +143,23 @@ def sigmas(args) -> dict:
     return sd
 
 
+def vessel_parameters(args) -> dict:
+    """--vessel's parameters: {vessel.preset: k} for a preset's name, else every value of the
+    vessel file (vessel.preset first; electricship.vessel_file checks it against the FMU)."""
+    if args.vessel in im.VESSELS:
+        return {"vessel.preset": im.VESSELS[args.vessel]}
+    from electricship import vessel_file
+
+    if not args.vessel.endswith(".ssv"):
+        raise UsageError(f"--vessel {args.vessel}: neither a preset ({', '.join(im.VESSELS)}) nor a vessel file (.ssv)")
+    try:
+        return dict(vessel_file.load(args.vessel, args.fmu).values)
+    except vessel_file.VesselFileError as exc:
+        raise UsageError(f"--vessel {exc}") from None
+
+
 def base_parameters(args, md_vars: dict) -> dict:
-    base = {"vessel.preset": im.VESSELS[args.vessel]}
+    base = vessel_parameters(args)
     for name, v in parse_pairs(args.set, "--set").items():
         if name not in md_vars:
             raise UsageError(f"--set {name}: the FMU declares no such variable")

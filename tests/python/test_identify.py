@@ -154,3 +154,24 @@ def test_a_free_coefficient_of_the_other_hull_is_refused(fmu_path, trial):
     p = identify(fmu_path, "--vessel", "example", "--free", "mmg.N_r", "--max-iter", "1",
                  trial / "turning_35_starboard.csv", check=False)
     assert p.returncode == 2 and "--free mmg.N_r: changing it changes no simulated sample" in p.stderr, p.stderr
+
+
+def test_a_vessel_file_is_the_ship_its_preset_is(fmu_path, trial, tmp_path):
+    """--vessel vessels/kvlcc2.ssv (every parameter of KVLCC2 from its vessel file) makes the same
+    synthetic trial as --vessel kvlcc2 (vessel.preset = 1): the same samples, line for line."""
+    identify(fmu_path, "--make-synthetic", tmp_path, "--vessel", ROOT / "vessels" / "kvlcc2.ssv")
+    for name in ("turning_35_starboard", "zigzag_10_starboard"):
+        def rows(path):
+            return [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
+        assert rows(tmp_path / f"{name}.csv") == rows(trial / f"{name}.csv"), name
+
+
+def test_a_bad_vessel_file_is_refused_naming_the_problem(fmu_path, tmp_path):
+    bad = tmp_path / "myship.ssv"
+    text = (ROOT / "vessels" / "kvlcc2.ssv").read_text()
+    bad.write_text(text.replace('name="ship.L"', 'name="ship.Length"', 1))
+    p = identify(fmu_path, "--make-synthetic", tmp_path / "out", "--vessel", bad, check=False)
+    assert p.returncode == 2, p.stderr
+    assert "myship.ssv" in p.stderr and "ship.Length: unknown parameter" in p.stderr, p.stderr
+    p = identify(fmu_path, "--make-synthetic", tmp_path / "out", "--vessel", "tanker", check=False)
+    assert p.returncode == 2 and "neither a preset" in p.stderr, p.stderr
