@@ -113,10 +113,7 @@ def load_vessel(args) -> dict:
         return {}
     from electricship import vessel_file
 
-    try:
-        return vessel_file.load(args.vessel, args.fmu).values
-    except vessel_file.VesselFileError as exc:
-        raise SystemExit(f"scripts/run-maneuver: --vessel {exc}") from None
+    return vessel_file.load_or_exit(args.vessel, args.fmu, "scripts/run-maneuver").values
 
 
 def written(path: str) -> str:

@@ -179,10 +179,7 @@ def _vessel_file(args) -> tuple[str, str, dict]:
     if not os.path.isfile(args.vessel):
         raise SystemExit(f"scripts/run-trial: --vessel {args.vessel}: no such file (give {' or '.join(VESSELS)}, or a "
                          "vessel file, docs/vessel-file.md)")
-    try:
-        v = vessel_file.load(args.vessel, args.fmu)
-    except vessel_file.VesselFileError as exc:
-        raise SystemExit(f"scripts/run-trial: --vessel {exc}") from None
+    v = vessel_file.load_or_exit(args.vessel, args.fmu, "scripts/run-trial")
     kind = {p: n for n, p in VESSELS.items()}.get(v.preset, "example")
     return v.name, kind, v.values
 

@@ -216,10 +216,7 @@ def load_vessel(path: str | None, fmu: str) -> tuple[dict | None, str]:
         return None, "sweep"
     from electricship import vessel_file
 
-    try:
-        v = vessel_file.load(path, fmu)
-    except vessel_file.VesselFileError as exc:
-        raise SystemExit(f"sweep: --vessel {exc}") from None
+    v = vessel_file.load_or_exit(path, fmu, "sweep")
     return v.values, f"sweep_{v.name}"
 
 

@@ -293,6 +293,15 @@ def load(path: str, fmu: str) -> Vessel:
     return vessel
 
 
+def load_or_exit(path: str, fmu: str, command: str) -> Vessel:
+    """`load` for a command's --vessel option: a file with problems stops `command` with every
+    problem named (SystemExit, exit status 1)."""
+    try:
+        return load(path, fmu)
+    except VesselFileError as exc:
+        raise SystemExit(f"{command}: --vessel {exc}") from None
+
+
 def shipped(name: str) -> str | None:
     """The shipped file of a preset by its name (arcticaborg, kvlcc2, dp_vessel), else None."""
     path = os.path.join(VESSELS_DIR, f"{name}.ssv")
